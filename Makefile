@@ -1,0 +1,43 @@
+# Two commands for a fresh Linux machine with Python 3 (no conda):
+#   make lab    create .venv and open the course in JupyterLab
+#   make test   create .venv and run every test (unit, doctests, notebooks, browser, grading)
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+PORT   ?= 8888
+
+.PHONY: lab test quick notebooks check-notebooks grade benchmarks clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e ".[test]"
+	touch $(STAMP)
+
+lab: $(STAMP)
+	$(PY) tools/student_lab.py --port $(PORT)
+
+test: $(STAMP)
+	$(PY) tools/ensure_browser.py
+	$(PY) -m pytest -p no:cacheprovider tests course_lib solutions --nbval-lax -q -ra
+
+quick: $(STAMP)
+	$(PY) -m pytest -p no:cacheprovider tests course_lib -q -m "not browser and not grading"
+
+notebooks: $(STAMP)
+	$(PY) tools/make_student_notebooks.py
+
+check-notebooks: $(STAMP)
+	$(PY) tools/make_student_notebooks.py --check
+
+grade: $(STAMP)
+	$(PY) tools/grade.py $(SUBMISSIONS)
+
+benchmarks: $(STAMP)
+	$(PY) benchmarks/evaluate.py
+	$(PY) benchmarks/widget_frames.py
+	$(PY) benchmarks/grading_throughput.py
+
+clean:
+	rm -rf $(VENV) .pytest_cache artifacts
