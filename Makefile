@@ -19,7 +19,7 @@ lab: $(STAMP)
 	$(PY) tools/student_lab.py --port $(PORT)
 
 test: $(STAMP)
-	$(PY) tools/ensure_browser.py
+	$(PY) tools/ensure_system_packages.py
 	$(PY) -m pytest -p no:cacheprovider tests course_lib solutions --nbval-lax -q -ra
 
 quick: $(STAMP)

@@ -1,0 +1,74 @@
+"""The conda environment (environment.yml) and the pip project (pyproject.toml) list the same
+packages with the same lower bounds, and importing course_lib is silent."""
+
+import pathlib
+import re
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+try:
+    import tomllib
+except ModuleNotFoundError:  # Python 3.10
+    tomllib = pytest.importorskip("tomli")
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+REQ = re.compile(r"^\s*([A-Za-z0-9_.\-]+)\s*(?:>=\s*([0-9][^,;\s]*))?\s*$")
+
+
+def _parse(spec: str):
+    match = REQ.match(spec)
+    assert match, f"requirement {spec!r} must be 'name' or 'name>=version' (lower bounds only)"
+    return match.group(1).lower().replace("_", "-"), match.group(2)
+
+
+def _pyproject():
+    data = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    reqs = list(data["project"]["dependencies"])
+    for extra in data["project"].get("optional-dependencies", {}).values():
+        reqs += extra
+    return dict(_parse(r) for r in reqs), data["project"]["requires-python"]
+
+
+def _environment():
+    env = yaml.safe_load((ROOT / "environment.yml").read_text())
+    assert "conda-forge" in env["channels"], "environment.yml must use conda-forge"
+    pkgs = {}
+    python = None
+    for dep in env["dependencies"]:
+        if isinstance(dep, dict):
+            assert list(dep) == ["pip"], f"only a pip section may be nested, got {dep}"
+            assert dep["pip"] == ["-e ."], f"the pip section may only install the course itself, got {dep['pip']}"
+            continue
+        name, bound = _parse(dep)
+        if name == "python":
+            python = bound
+        elif name != "pip":
+            pkgs[name] = bound
+    return pkgs, python
+
+
+def test_same_packages_and_bounds():
+    py_pkgs, requires_python = _pyproject()
+    env_pkgs, env_python = _environment()
+    only_pip = sorted(set(py_pkgs) - set(env_pkgs))
+    only_conda = sorted(set(env_pkgs) - set(py_pkgs))
+    assert not only_pip and not only_conda, (
+        f"pyproject.toml and environment.yml differ: only in pyproject {only_pip}, only in environment.yml {only_conda}"
+    )
+    different = {k: (py_pkgs[k], env_pkgs[k]) for k in py_pkgs if py_pkgs[k] != env_pkgs[k]}
+    assert not different, f"lower bounds differ (pyproject, environment.yml): {different}"
+    assert requires_python == f">={env_python}", (requires_python, env_python)
+
+
+def test_no_build_pins():
+    text = (ROOT / "environment.yml").read_text()
+    assert "==" not in text and "<" not in text, "environment.yml must give lower bounds only"
+
+
+def test_import_is_silent():
+    code = "import warnings; warnings.simplefilter('error'); import course_lib, course_lib.bezier"
+    result = subprocess.run([sys.executable, "-W", "error", "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0 and result.stderr == "", result.stderr

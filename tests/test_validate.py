@@ -1,0 +1,108 @@
+"""The shared input checkers of course_lib._validate: exactness rules and error messages."""
+
+from fractions import Fraction
+
+import numpy as np
+import pytest
+import sympy
+
+from course_lib import Q
+from course_lib._validate import as_count, as_degree, as_params, as_points, as_scalar, as_weights, to_float, unify
+
+
+def test_exact_inputs_become_sympy_objects():
+    pts = as_points([[1, Fraction(1, 2)], [sympy.Rational(3, 4), np.int64(2)]])
+    assert pts.dtype == object
+    assert pts[0, 1] == sympy.Rational(1, 2) and isinstance(pts[0, 1], sympy.Rational)
+    assert isinstance(pts[1, 1], sympy.Integer)
+
+
+def test_any_float_makes_the_float_path():
+    pts = as_points([[1, 2], [3, 4.5]])
+    assert pts.dtype == float and pts[1, 1] == 4.5
+
+
+def test_flat_sequence_is_one_dimensional_points():
+    assert as_points([1, 2, 3]).shape == (3,)
+
+
+def test_symbols_stay_symbolic():
+    a = sympy.Symbol("a")
+    assert as_points([[a, 0], [1, 1]])[0, 0] == a
+
+
+def test_q_reads_decimals_exactly():
+    assert Q("2.7") == sympy.Rational(27, 10)
+    assert Q(2.7) == sympy.Rational(27, 10)
+    assert Q([0.1, "1/3"]).tolist() == [sympy.Rational(1, 10), sympy.Rational(1, 3)]
+
+
+@pytest.mark.parametrize(
+    "bad, exc, message",
+    [
+        ([], ValueError, "at least 1 point.*empty"),
+        ([[0, 0], [1, 2, 3]], ValueError, "same dimension; point 0 has dimension 2 but point 1 has dimension 3"),
+        ([[0, 0], 5], ValueError, "same dimension"),
+        ([[0, "x"]], TypeError, "must contain numbers; got 'x'"),
+        ([[0, float("nan")]], ValueError, "must be finite"),
+        ([[0, float("inf")]], ValueError, "must be finite"),
+        ([[True, 0]], TypeError, "not booleans"),
+        ("abc", TypeError, "sequence of points"),
+        (3, TypeError, "sequence of points"),
+        ([[1j, 0]], TypeError, "real numbers"),
+    ],
+)
+def test_bad_points(bad, exc, message):
+    with pytest.raises(exc, match=message):
+        as_points(bad)
+
+
+@pytest.mark.parametrize("bad, exc, message", [("0.5", TypeError, "t must be a real number; got '0.5'"), (None, TypeError, "real number"), (float("nan"), ValueError, "finite"), ([0.5], TypeError, "real number")])
+def test_bad_parameter(bad, exc, message):
+    with pytest.raises(exc, match=message):
+        as_scalar(bad)
+
+
+def test_parameter_kinds():
+    assert as_scalar(Fraction(1, 3)) == sympy.Rational(1, 3)
+    assert isinstance(as_scalar(np.float32(0.5)), float)
+    assert as_scalar(np.array(0.25)) == 0.25
+
+
+def test_params_vector():
+    assert as_params([0, 0.5, 1]).tolist() == [0.0, 0.5, 1.0]
+    assert as_params(Q(["1/2"])).tolist() == [0.5]
+    with pytest.raises(ValueError, match="finite; got nan at index 1"):
+        as_params([0, float("nan")])
+    with pytest.raises(ValueError, match="1-D array"):
+        as_params([[0, 1]])
+
+
+def test_weights_rules():
+    assert as_weights([1, 2, 3], 3).tolist() == [1, 2, 3]
+    with pytest.raises(ValueError, match="one weight per control point: expected 3, got 2"):
+        as_weights([1, 2], 3)
+    with pytest.raises(ValueError, match="positive for this algorithm; weight 1 is -1"):
+        as_weights([1, -1, 1], 3)
+    with pytest.raises(ValueError, match="non-zero for this algorithm; weight 0 is 0"):
+        as_weights([0, 1], 2, rule="nonzero")
+    assert as_weights([1, -1], 2, rule="any").tolist() == [1, -1]
+
+
+def test_counts_and_degrees():
+    assert as_degree(3) == 3
+    with pytest.raises(TypeError, match="integer; got the float 2.0"):
+        as_degree(2.0)
+    with pytest.raises(ValueError, match=">= 0; got -1"):
+        as_degree(-1)
+    with pytest.raises(TypeError, match="integer"):
+        as_count(True, "times")
+
+
+def test_unify_and_to_float():
+    exact = Q([1, "1/2"])
+    assert unify(exact, sympy.Rational(1, 3))[0].dtype == object
+    floats = unify(exact, 0.5)
+    assert floats[0].dtype == float and floats[1] == 0.5
+    with pytest.raises(TypeError, match="symbolic"):
+        to_float(np.array([sympy.Symbol("x")], dtype=object))
