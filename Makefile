@@ -18,9 +18,14 @@ $(STAMP): pyproject.toml
 lab: $(STAMP)
 	$(PY) tools/student_lab.py --port $(PORT)
 
+# Unit tests, doctests, grading and browser tests first, then the chapter notebooks under nbval;
+# both always run, and the target fails if either fails.
 test: $(STAMP)
 	$(PY) tools/ensure_system_packages.py
-	$(PY) -m pytest -p no:cacheprovider tests course_lib solutions --nbval-lax -q -ra
+	status=0; \
+	$(PY) -m pytest -p no:cacheprovider tests course_lib -q -ra || status=1; \
+	$(PY) -m pytest -p no:cacheprovider --nbval-lax --sanitize-with tools/nbval_sanitize.cfg solutions -q -ra || status=1; \
+	exit $$status
 
 quick: $(STAMP)
 	$(PY) -m pytest -p no:cacheprovider tests course_lib -q -m "not browser and not grading"
