@@ -1,0 +1,394 @@
+"""Helpers of ``tests/test_browser.py``: a throw-away JupyterLab server, Chromium through Playwright, and
+the scripts the page runs (frame counting, running cells, asking the kernel for positions).
+
+Nothing here runs on import; ``tests/test_browser.py`` uses it. Also usable by hand::
+
+    .venv/bin/python -c "from tests.browser_support import *; print(find_chromium())"
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import pathlib
+import re
+import secrets
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+DEMO = ROOT / "tests" / "data" / "explorers_demo.ipynb"
+ARTIFACTS = ROOT / "artifacts" / "browser"
+INSTALL_HINT = "sudo apt-get update && sudo apt-get install -y chromium chromium-driver"
+CHROMIUM_CANDIDATES = ("/usr/bin/chromium", "/usr/bin/chromium-browser", "/snap/bin/chromium")
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+WIDGET_USE = re.compile(r"course_lib\.widgets|from\s+course_lib\s+import\s+[^\n]*\bwidgets\b")
+
+# Browser console messages that are not errors of the course (each one explained).
+BENIGN_CONSOLE = [
+    # Chromium asks for /favicon.ico variants that JupyterLab does not serve at every path.
+    re.compile(r"Failed to load resource: the server responded with a status of 404 .*favicon"),
+]
+
+# JupyterLab settings for the test server: render every cell (no windowing, so every explorer is in the
+# DOM), never save on its own, never contact the internet for news or updates.
+LAB_SETTINGS = {
+    "@jupyterlab/notebook-extension/tracker.jupyterlab-settings": {"windowingMode": "none"},
+    "@jupyterlab/docmanager-extension/plugin.jupyterlab-settings": {"autosave": False},
+    "@jupyterlab/apputils-extension/notification.jupyterlab-settings": {"checkForUpdates": False, "fetchNews": "false"},
+}
+
+
+def in_ci() -> bool:
+    return os.environ.get("CI", "").strip().lower() == "true"
+
+
+def find_chromium():
+    """Path of a Chromium executable, or None."""
+    for path in CHROMIUM_CANDIDATES:
+        if os.path.exists(path) and os.access(path, os.X_OK):
+            return path
+    for name in ("chromium", "chromium-browser"):
+        found = shutil.which(name)
+        if found:
+            return found
+    return None
+
+
+def try_install_chromium():
+    """Run the repository's installer of system packages (root only); return the path found after it."""
+    script = ROOT / "tools" / "ensure_system_packages.py"
+    if script.exists() and hasattr(os, "geteuid") and os.geteuid() == 0 and shutil.which("apt-get"):
+        subprocess.run([sys.executable, str(script)], check=False, timeout=900)
+    return find_chromium()
+
+
+def uses_widgets(path) -> bool:
+    """True when a notebook's code cells use ``course_lib.widgets``."""
+    nb = json.loads(pathlib.Path(path).read_text(encoding="utf-8"))
+    source = "\n".join(
+        "".join(c.get("source", "")) if isinstance(c.get("source"), list) else c.get("source", "")
+        for c in nb.get("cells", [])
+        if c.get("cell_type") == "code"
+    )
+    return bool(WIDGET_USE.search(source))
+
+
+def chapter_notebooks(root=ROOT):
+    """Every ``solutions/NN_*/NN_*.ipynb`` whose code uses the explorers."""
+    return sorted(p for p in (pathlib.Path(root) / "solutions").glob("[0-9][0-9]_*/[0-9][0-9]_*.ipynb") if uses_widgets(p))
+
+
+def free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def copy_notebooks(target: pathlib.Path, chapters) -> dict:
+    """Copy the demo notebook and the chapter directories into ``target``; return name -> relative path."""
+    target.mkdir(parents=True, exist_ok=True)
+    (target / "demo").mkdir(exist_ok=True)
+    shutil.copy2(DEMO, target / "demo" / DEMO.name)
+    paths = {"demo": f"demo/{DEMO.name}"}
+    for nb in chapters:
+        dest = target / nb.parent.name
+        shutil.copytree(nb.parent, dest, dirs_exist_ok=True,
+                        ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"))
+        paths[nb.stem] = f"{nb.parent.name}/{nb.name}"
+    return paths
+
+
+class JupyterLab:
+    """A JupyterLab server on a free localhost port with a random token, isolated configuration.
+
+    Root directory is a temporary copy of the notebooks, so nothing is ever saved into the repository.
+    """
+
+    def __init__(self, root_dir: pathlib.Path, work_dir: pathlib.Path):
+        self.root_dir = pathlib.Path(root_dir)
+        self.work_dir = pathlib.Path(work_dir)
+        self.token = secrets.token_hex(16)
+        self.port = None
+        self.proc = None
+        self.log_path = self.work_dir / "jupyterlab.log"
+
+    def _environment(self):
+        env = dict(os.environ)
+        for name in ("config", "data", "runtime", "ipython", "settings", "workspaces"):
+            (self.work_dir / name).mkdir(parents=True, exist_ok=True)
+        env.update(
+            JUPYTER_CONFIG_DIR=str(self.work_dir / "config"),
+            JUPYTER_DATA_DIR=str(self.work_dir / "data"),
+            JUPYTER_RUNTIME_DIR=str(self.work_dir / "runtime"),
+            IPYTHONDIR=str(self.work_dir / "ipython"),
+            PYDEVD_DISABLE_FILE_VALIDATION="1",
+            JUPYTER_PLATFORM_DIRS="1",
+        )
+        env.pop("MPLBACKEND", None)
+        config = {"LabApp": {"news_url": None, "check_for_updates_class": "jupyterlab.handlers.announcements.NeverCheckForUpdate"}}
+        (self.work_dir / "config" / "jupyter_server_config.json").write_text(json.dumps(config), encoding="utf-8")
+        for rel, value in LAB_SETTINGS.items():
+            path = self.work_dir / "settings" / rel
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(json.dumps(value), encoding="utf-8")
+        return env
+
+    def command(self, port):
+        lab = pathlib.Path(sys.executable).with_name("jupyter-lab")
+        start = [str(lab)] if lab.exists() else [sys.executable, "-m", "jupyterlab"]
+        return start + [
+            "--no-browser",
+            f"--port={port}",
+            "--port-retries=0",
+            "--ip=127.0.0.1",
+            f"--IdentityProvider.token={self.token}",
+            f"--ServerApp.root_dir={self.root_dir}",
+            f"--LabApp.user_settings_dir={self.work_dir / 'settings'}",
+            f"--LabApp.workspaces_dir={self.work_dir / 'workspaces'}",
+            "--LabApp.expose_app_in_browser=True",
+            "--ServerApp.terminals_enabled=False",
+        ] + (["--allow-root"] if hasattr(os, "geteuid") and os.geteuid() == 0 else [])
+
+    def start(self, timeout=180, attempts=3):
+        env = self._environment()
+        last = ""
+        for _ in range(attempts):
+            port = free_port()
+            log = open(self.log_path, "ab")
+            self.proc = subprocess.Popen(self.command(port), cwd=self.root_dir, env=env, stdout=log, stderr=subprocess.STDOUT,
+                                         start_new_session=True)
+            log.close()
+            self.port = port
+            deadline = time.monotonic() + timeout
+            while time.monotonic() < deadline:
+                if self.proc.poll() is not None:
+                    break
+                try:
+                    with urllib.request.urlopen(f"{self.base}/api/status?token={self.token}", timeout=5) as r:
+                        if r.status == 200:
+                            return self
+                except (urllib.error.URLError, ConnectionError, OSError):
+                    pass
+                time.sleep(0.5)
+            last = self.log()[-3000:]
+            self.stop()
+        raise RuntimeError(f"JupyterLab did not start; its log ends with:\n{last}")
+
+    @property
+    def base(self):
+        return f"http://127.0.0.1:{self.port}"
+
+    def url(self, rel_path):
+        return f"{self.base}/lab/tree/{rel_path}?token={self.token}&reset"
+
+    def log(self):
+        try:
+            return self.log_path.read_text(errors="replace")
+        except OSError:
+            return ""
+
+    def stop(self):
+        if self.proc is None:
+            return
+        if self.proc.poll() is None:
+            try:
+                os.killpg(self.proc.pid, signal.SIGTERM)
+            except (ProcessLookupError, PermissionError):
+                self.proc.terminate()
+            try:
+                self.proc.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                try:
+                    os.killpg(self.proc.pid, signal.SIGKILL)
+                except (ProcessLookupError, PermissionError):
+                    self.proc.kill()
+                self.proc.wait(timeout=10)
+        self.proc = None
+
+
+# ----------------------------------------------------------------------------------------------
+# scripts run in the page
+# ----------------------------------------------------------------------------------------------
+
+# Counts frames: ipympl draws every image it receives onto the visible canvas with drawImage.
+FRAME_COUNTER = """
+(() => {
+  if (window.__courseFrameCounter) { return; }
+  window.__courseFrameCounter = true;
+  const original = CanvasRenderingContext2D.prototype.drawImage;
+  CanvasRenderingContext2D.prototype.drawImage = function (...args) {
+    const c = this.canvas;
+    if (c && c.isConnected) {
+      c.__frames = (c.__frames || 0) + 1;
+      c.__lastFrame = performance.now();
+    }
+    return original.apply(this, args);
+  };
+})();
+"""
+
+NOTEBOOK_STATE = """
+() => {
+  const app = window.jupyterapp;
+  const w = app && app.shell.currentWidget;
+  if (!w || !w.content || !w.sessionContext) { return {ready: false}; }
+  const kernel = w.sessionContext.session && w.sessionContext.session.kernel;
+  const prompts = Array.from(w.node.querySelectorAll('.jp-CodeCell .jp-InputArea-prompt')).map(e => e.textContent.trim());
+  return {ready: true, status: kernel ? kernel.status : 'none', connection: kernel ? kernel.connectionStatus : 'none',
+          prompts: prompts, path: w.context ? w.context.path : ''};
+}
+"""
+
+RUN_ALL = """
+async () => {
+  const app = window.jupyterapp;
+  await app.commands.execute('notebook:run-all-cells');
+  return true;
+}
+"""
+
+KERNEL_EXECUTE = """
+async (code) => {
+  const w = window.jupyterapp.shell.currentWidget;
+  const kernel = w.sessionContext.session.kernel;
+  const future = kernel.requestExecute({code: code, silent: false, store_history: false});
+  let out = '';
+  future.onIOPub = (msg) => {
+    const t = msg.header.msg_type;
+    if (t === 'stream') { out += msg.content.text; }
+    if (t === 'error') { out += '\\nKERNEL ERROR ' + msg.content.ename + ': ' + msg.content.evalue; }
+  };
+  await future.done;
+  return out;
+}
+"""
+
+OUTPUT_PROBLEMS = """
+() => {
+  const w = window.jupyterapp.shell.currentWidget;
+  const problems = [];
+  w.node.querySelectorAll('.jp-OutputArea-output').forEach((el) => {
+    const mime = el.getAttribute('data-mime-type') || '';
+    const text = el.textContent || '';
+    if (mime === 'application/vnd.jupyter.stderr' || /Error displaying widget|Failed to load model class|Traceback \\(most recent/.test(text)) {
+      problems.push(text.slice(0, 2000));
+    }
+  });
+  return problems;
+}
+"""
+
+
+def kernel_json(page, code, timeout=60):
+    """Run ``code`` in the notebook's kernel (not in a cell) and parse the JSON it prints last."""
+    deadline = time.monotonic() + timeout
+    out = ""
+    while time.monotonic() < deadline:
+        out = page.evaluate(KERNEL_EXECUTE, code)
+        if "KERNEL ERROR" in out:
+            raise AssertionError(f"kernel code failed: {out}")
+        lines = [ln for ln in out.strip().splitlines() if ln.strip()]
+        if lines:
+            return json.loads(lines[-1])
+        time.sleep(0.5)
+    raise AssertionError(f"no output from the kernel for {code!r}: {out!r}")
+
+
+DESCRIBE_CODE = (
+    "import json\n"
+    "from course_lib import widgets as _w\n"
+    "print(json.dumps([e.describe() for e in _w.live_explorers()]))\n"
+)
+
+
+def wait_for(predicate, timeout, interval=0.25, message="condition"):
+    deadline = time.monotonic() + timeout
+    last = None
+    while time.monotonic() < deadline:
+        last = predicate()
+        if last:
+            return last
+        time.sleep(interval)
+    raise AssertionError(f"timed out after {timeout} s waiting for {message} (last value {last!r})")
+
+
+def wait_until_idle(page, timeout=240):
+    """Wait until the kernel is idle and every code cell has an execution count."""
+
+    def done():
+        st = page.evaluate(NOTEBOOK_STATE)
+        if not st.get("ready") or st.get("status") != "idle":
+            return False
+        prompts = st.get("prompts", [])
+        return bool(prompts) and all(re.fullmatch(r"\[\d+\]:", p) for p in prompts) and st
+    # the idle state must hold twice in a row (comm messages can follow the last cell)
+    wait_for(done, timeout, message="all cells executed and the kernel idle")
+    time.sleep(0.5)
+    return wait_for(done, timeout, message="the kernel idle")
+
+
+def open_notebook(page, lab, rel_path, timeout=180):
+    page.goto(lab.url(rel_path), wait_until="domcontentloaded", timeout=timeout * 1000)
+    wait_for(lambda: page.evaluate("() => !!(window.jupyterapp && window.jupyterapp.shell)"), timeout,
+             message="JupyterLab to start in the page")
+
+    def kernel_ready():
+        st = page.evaluate(NOTEBOOK_STATE)
+        return st.get("ready") and st.get("path", "").endswith(rel_path.split("/")[-1]) and st.get("status") == "idle" and st
+
+    return wait_for(kernel_ready, timeout, interval=0.5, message=f"the notebook {rel_path} and its kernel")
+
+
+def image_of(locator):
+    """Screenshot of an element as a PIL image."""
+    from PIL import Image
+
+    return Image.open(io.BytesIO(locator.screenshot(animations="disabled"))).convert("RGB")
+
+
+def changed_pixels(a, b) -> int:
+    """Number of pixels that differ between two images of the same size."""
+    from PIL import ImageChops
+
+    if a.size != b.size:
+        return a.size[0] * a.size[1]
+    diff = ImageChops.difference(a, b).convert("L").point(lambda v: 255 if v > 16 else 0)
+    return int(sum(diff.histogram()[255:]))
+
+
+def distinct_colours(img) -> int:
+    colours = img.getcolors(maxcolors=1 << 16)
+    return len(colours) if colours is not None else 1 << 16
+
+
+def frames(locator) -> int:
+    return int(locator.evaluate("(c) => c.__frames || 0"))
+
+
+def settle(locator, quiet=0.6, timeout=20):
+    """Wait until no new frame has been drawn on the canvas for ``quiet`` seconds."""
+    deadline = time.monotonic() + timeout
+    last, since = frames(locator), time.monotonic()
+    while time.monotonic() < deadline:
+        time.sleep(0.1)
+        now = frames(locator)
+        if now != last:
+            last, since = now, time.monotonic()
+        elif time.monotonic() - since >= quiet:
+            return now
+    return last

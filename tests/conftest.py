@@ -1,0 +1,13 @@
+"""Shared pytest configuration: a hypothesis profile that keeps the property tests quick.
+
+Exact-arithmetic examples are costly (sympy rationals), so the default number of examples is
+modest; set HYPOTHESIS_PROFILE=thorough for a longer run.
+"""
+
+import os
+
+from hypothesis import HealthCheck, settings
+
+settings.register_profile("course", max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("thorough", max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "course"))

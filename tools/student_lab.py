@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""Open the student notebooks (``notebooks/``) in JupyterLab, without nbgrader's instructor tools.
+
+    python tools/student_lab.py [--port 8888] [--no-browser] [-- more jupyter lab options]
+
+nbgrader installs JupyterLab extensions for instructors (create assignment, formgrader, course
+list) and for an exchange this course does not use (assignment list); students should not see them.
+For this launch only, they are disabled:
+
+* the lab plugins, by a ``labconfig/page_config.json`` with ``disabledExtensions`` in a temporary
+  configuration folder put first on ``JUPYTER_CONFIG_PATH``;
+* the matching server extensions, by ``--ServerApp.jpserver_extensions`` on the command line.
+
+The user's own Jupyter configuration, settings and workspaces are read as usual and never written
+to; the temporary folder is removed when JupyterLab stops. nbgrader's "Validate" button stays.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+NOTEBOOKS = ROOT / "notebooks"
+
+DISABLED_LAB_EXTENSIONS = (
+    "@jupyter/nbgrader:create-assignment",
+    "@jupyter/nbgrader:formgrader",
+    "@jupyter/nbgrader:course-list",
+    "@jupyter/nbgrader:assignment-list",
+    "@jupyter/nbgrader:menu",
+)
+DISABLED_SERVER_EXTENSIONS = (
+    "nbgrader.server_extensions.formgrader",
+    "nbgrader.server_extensions.course_list",
+    "nbgrader.server_extensions.assignment_list",
+)
+
+
+def write_student_config(folder: pathlib.Path) -> pathlib.Path:
+    """Write the page config that disables the instructor extensions into ``folder``; return it."""
+    labconfig = pathlib.Path(folder) / "labconfig"
+    labconfig.mkdir(parents=True, exist_ok=True)
+    page = {"disabledExtensions": {name: True for name in DISABLED_LAB_EXTENSIONS}}
+    (labconfig / "page_config.json").write_text(json.dumps(page, indent=1) + "\n", encoding="utf-8")
+    return labconfig / "page_config.json"
+
+
+def lab_command(port: int, extra: list[str], root_dir: pathlib.Path = NOTEBOOKS) -> list[str]:
+    """The ``jupyter lab`` command line for students."""
+    server_ext = json.dumps({name: False for name in DISABLED_SERVER_EXTENSIONS})
+    return [sys.executable, "-m", "jupyter", "lab", f"--ServerApp.root_dir={root_dir}", f"--port={port}",
+            f"--ServerApp.jpserver_extensions={server_ext}", *extra]
+
+
+def student_environment(config_folder: pathlib.Path) -> dict:
+    """The environment of the student launch: the temporary config folder first on the config path."""
+    env = dict(os.environ)
+    paths = [str(config_folder)] + [p for p in env.get("JUPYTER_CONFIG_PATH", "").split(os.pathsep) if p]
+    env["JUPYTER_CONFIG_PATH"] = os.pathsep.join(paths)
+    bindir = os.path.dirname(os.path.abspath(sys.executable))
+    env["PATH"] = bindir + os.pathsep + env.get("PATH", "")
+    return env
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--port", type=int, default=8888, help="port (default 8888)")
+    ap.add_argument("--no-browser", action="store_true", help="do not open a browser")
+    ap.add_argument("--root", type=pathlib.Path, default=NOTEBOOKS, help="folder to serve (default notebooks/)")
+    ap.add_argument("extra", nargs=argparse.REMAINDER, help="further jupyter lab options (after --)")
+    args = ap.parse_args(argv)
+    if not args.port > 0:
+        ap.error(f"--port must be a positive port number; got {args.port}")
+    extra = [a for a in args.extra if a != "--"]
+    if args.no_browser:
+        extra.append("--no-browser")
+    if not any(args.root.glob("*/*.ipynb")):
+        print(f"student_lab: {args.root} has no chapter notebooks yet; run `make notebooks` first.", file=sys.stderr)
+    with tempfile.TemporaryDirectory(prefix="course-student-lab-") as tmp:
+        write_student_config(pathlib.Path(tmp))
+        proc = subprocess.Popen(lab_command(args.port, extra, args.root.resolve()),
+                                env=student_environment(pathlib.Path(tmp)))
+
+        def forward(signum, _frame):
+            proc.send_signal(signum)
+
+        for sig in (signal.SIGTERM, signal.SIGHUP):
+            signal.signal(sig, forward)
+        while True:
+            try:
+                return proc.wait()
+            except KeyboardInterrupt:
+                proc.send_signal(signal.SIGINT)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
