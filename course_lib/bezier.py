@@ -120,7 +120,9 @@ def _differences(P: np.ndarray, r: int) -> np.ndarray:
 def _derivative_points(P: np.ndarray, r: int) -> np.ndarray:
     n = P.shape[0] - 1
     if r > n:
-        return _zero_point(P)[None] if P.ndim == 1 else _zero_point(P).reshape(1, -1)
+        if P.ndim == 1:
+            return _exact_zeros((1,)) if is_exact_array(P) else np.zeros(1)
+        return _zero_point(P).reshape(1, -1)
     return _differences(P, r) * _falling(n, r, is_exact_array(P))
 
 

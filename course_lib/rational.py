@@ -237,7 +237,7 @@ def _homog_levels(H, t):
     return levels
 
 
-def _point_at(H, t, exact):
+def _point_at(H, t):
     """Cartesian curve point from the homogeneous control rows, with the zero-denominator check."""
     top = _casteljau_top(H, t)
     if _is_zero(top[-1]):
@@ -440,7 +440,7 @@ def rational_de_casteljau(points, weights, t, method="homogeneous"):
     exact = _all_exact(P, w, t)
     P, w, t = _to_kind(exact, P, w, t)
     if method == "homogeneous":
-        return _finish(_point_at(_homog(P, w), t, exact), flat)
+        return _finish(_point_at(_homog(P, w), t), flat)
     pts, _ = _normalized_levels(P, w, t)
     return _finish(pts[-1][0], flat)
 
@@ -1169,23 +1169,29 @@ def _check_arc_angle(theta, exact, degree):
 def circular_arc(theta, radius=1, degree=2, center=(0, 0), start=0):
     r"""A circular arc of angle :math:`\theta` as a rational Bézier curve of degree 2 or 3.
 
-    Choice: the arc starts at angle ``start`` (default 0, i.e. at :math:`c + (r, 0)`) and runs
-    counter-clockwise to angle ``start + theta``. With :math:`u(\varphi) = (\cos\varphi, \sin\varphi)`:
+    Choice: the arc starts at angle :math:`s` = ``start`` (default 0, i.e. at :math:`C + (r, 0)` for
+    the centre :math:`C`) and runs counter-clockwise to angle :math:`s + \theta`. With
+    :math:`u(\varphi) = (\cos\varphi, \sin\varphi)` and the unit tangent
+    :math:`T(\varphi) = (-\sin\varphi, \cos\varphi)`:
 
-    degree 2 (Notes §2.11): :math:`P_0 = c + r\,u(s)`, :math:`P_2 = c + r\,u(s+\theta)`, :math:`P_1`
-    the intersection of the end tangents, :math:`P_1 = c + \frac{r}{\cos(\theta/2)} u(s + \theta/2)`,
-    weights :math:`1, \cos\frac{\theta}{2}, 1`. Needs :math:`0 < \theta < \pi`: :math:`P_1` goes to
-    infinity at 180°.
+    degree 2 (Notes §2.11): :math:`P_0 = C + r\,u(s)`, :math:`P_2 = C + r\,u(s+\theta)`, :math:`P_1`
+    the intersection of the end tangents, :math:`P_1 = C + \frac{r}{\cos(\theta/2)} u(s + \theta/2)
+    = P_0 + r\tan\frac{\theta}{2}\, T(s)`, weights :math:`1, \cos\frac{\theta}{2}, 1`. Needs
+    :math:`0 < \theta < \pi`: :math:`P_1` goes to infinity at 180°.
 
     degree 3: the degree elevation of the degree-2 arc, done on the homogeneous points (the middle
-    homogeneous point :math:`(c\cos\frac\theta2 + r\,u(s+\frac\theta2), \cos\frac\theta2)` is finite even
-    when :math:`P_1` is not). Weights :math:`1, \frac{1+2\cos(\theta/2)}{3}, \frac{1+2\cos(\theta/2)}{3},
-    1`; the inner control points lie on the end tangents at distance
+    homogeneous point :math:`(C\cos\frac\theta2 + r\,u(s+\frac\theta2), \cos\frac\theta2)` is
+    finite even when :math:`P_1` is not, so arcs of 180° and more work). Weights :math:`1,
+    \frac{1+2\cos(\theta/2)}{3}, \frac{1+2\cos(\theta/2)}{3}, 1`; the inner control points
+    :math:`(P_0 + 2\cos\frac\theta2 P_1)/(1 + 2\cos\frac\theta2) = P_0 + e\,T(s)` and
+    :math:`P_3 - e\,T(s + \theta)` lie on the end tangents at distance
     :math:`e = \frac{2\sin(\theta/2)}{1+2\cos(\theta/2)} r` from the end points (Notes §2.11, figure
-    2.18). Needs :math:`0 < \theta < 4\pi/3`: :math:`e \to \infty` at 240°.
+    2.18); they are returned in this closed form, which keeps exact results short. Needs
+    :math:`0 < \theta < 4\pi/3`: :math:`e \to \infty` at 240°.
 
-    Exact input (sympy expressions such as ``sympy.pi/2``, integers, Fractions) gives exact, simplified
-    control points and weights; float input gives floats. A symbolic ``theta`` is accepted (the range
+    Exact input (sympy expressions such as ``sympy.pi/2``, integers, Fractions) gives exact control
+    points and weights (square roots of rationals with rational denominators; nested radicals, as for
+    ``sympy.pi/5``, are kept as computed); float input gives floats. A symbolic ``theta`` is accepted (the range
     is then not checked) and gives the general formulas.
 
     Parameters

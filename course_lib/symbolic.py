@@ -1958,16 +1958,23 @@ def rational_reparametrization(new_weights=None, degrees=_DEFAULT_DEGREES):
                       (f"The whole numerator and denominator are also compared for {_scope(degrees)} with symbolic weights and points.",))
 
 
+_LEIBNIZ_DATA = ((1, 2, Rational(1, 3), Rational(3, 2), 5), (0, 3, -1, 2, Rational(7, 2)))
+
+
 def rational_derivatives_leibniz(binomials=None, degrees=range(1, 5), orders=3):
     r"""Derivation of Bensid théorème 3.2 (Leibniz rule) for the derivatives of a rational curve:
 
     .. math:: B^{(r)}(t) = \frac{p^{(r)}(t) - \sum_{j=1}^r \binom{r}{j} w^{(j)}(t) B^{(r-j)}(t)}{w(t)},
               \qquad p = \sum w_i b_i B_i^n, \; w = \sum w_i B_i^n.
 
-    For each degree in ``degrees`` and each r <= ``orders``, with symbolic weights, control values
-    and t, the formula (built from the direct derivatives of lower order) and
-    :func:`course_lib.rational.rational_derivatives` are compared with the direct derivative of the
-    quotient :math:`p/w`; each difference is multiplied by :math:`w^{r+1}` and expanded to 0.
+    Direct differentiation of the quotient by the quotient rule keeps :math:`B^{(k)} = N_k/w^{k+1}`
+    with :math:`N_0 = p` and :math:`N_{k+1} = N_k' w - (k+1) N_k w'`. For each degree in ``degrees``
+    and each r <= ``orders``, with symbolic weights, control values and t, the formula times
+    :math:`w^{r+1}` is expanded and compared with :math:`N_r` (polynomials in t, the weights and the
+    control values). :func:`course_lib.rational.rational_derivatives` at a symbolic t is compared
+    with :math:`N_r/w^{r+1}` on exact data (weights 1, 2, 1/3, 3/2, 5 and values 0, 3, -1, 2, 7/2,
+    truncated to the degree): with symbolic weights its simplification of the quotients is too slow
+    for the time budget of the course.
 
     Bensid théorème 3.1, théorème 3.2.
 
@@ -1997,31 +2004,43 @@ def rational_derivatives_leibniz(binomials=None, degrees=range(1, 5), orders=3):
     False
     """
     degrees = _degrees(degrees)
+    if max(degrees) > len(_LEIBNIZ_DATA[0]) - 1:
+        raise ValueError(f"degrees must be at most {len(_LEIBNIZ_DATA[0]) - 1} for this derivation; got {max(degrees)}.")
     orders = _degrees([orders], "orders")[0]
-    binomials = _callable(binomials, "binomials") or (lambda r, j: binomial(r, j))
+    binomials = _callable(binomials, "binomials") or (lambda r, j: math.comb(r, j))
     rat = _lib("rational")
     conditions = []
     shown = None
     for d in degrees:
         w = list(sympy.symbols(f"w0:{d + 1}", positive=True))
         x = _points("x", d + 1)
-        p = sum((w[k] * x[k] * bernstein_expr(k, d) for k in range(d + 1)), _ZERO)
-        W = sum((w[k] * bernstein_expr(k, d) for k in range(d + 1)), _ZERO)
-        direct = [p / W]
+        gens = (t, *w, *x)
+        p = sum((_bpoly(k, d, gens, t) * (w[k] * x[k]) for k in range(d + 1)), sympy.Poly(0, *gens))
+        W = sum((_bpoly(k, d, gens, t) * w[k] for k in range(d + 1)), sympy.Poly(0, *gens))
+        dW = [W] + [W.diff(t, r) for r in range(1, orders + 1)]
+        N = [p]
+        for k in range(orders):
+            N.append(N[k].diff(t) * W - N[k] * dW[1] * (k + 1))
+        res = []
         for r in range(1, orders + 1):
-            direct.append(sympy.diff(direct[-1], t))
-        lib = rat.rational_derivatives(x, w, t, orders)
+            # W^(r+1) times the formula: p^(r) W^r - sum_j binom(r, j) W^(j) N_(r-j) W^(j-1)
+            formula = p.diff(t, r) * W**r - sum((dW[j] * N[r - j] * W ** (j - 1) * binomials(r, j) for j in range(1, r + 1)), sympy.Poly(0, *gens))
+            res.append((formula - N[r]).as_expr())
+        wv, xv = [list(v[: d + 1]) for v in _LEIBNIZ_DATA]
+        lib = rat.rational_derivatives(xv, wv, t, orders)
+        values = dict(zip(w + x, wv + xv))
+        Wv = W.as_expr().subs(values)
         for r in range(1, orders + 1):
-            formula = (sympy.diff(p, t, r) - sum((binomials(r, j) * sympy.diff(W, t, j) * direct[r - j] for j in range(1, r + 1)), _ZERO)) / W
-            for candidate in (formula, lib[r]):
-                conditions.append(_eq(sympy.expand(sympy.cancel((direct[r] - candidate) * W ** (r + 1)))))
+            res.append(sympy.cancel(lib[r] * Wv ** (r + 1) - N[r].as_expr().subs(values)))
+        conditions.append(_zero_vector(res))
         if shown is None or d == min(max(degrees), 2):
-            shown = (d, p, W, lib)
-    d, p, W, lib = shown
+            shown = (d, p.as_expr(), W.as_expr(), N[1].as_expr(), lib)
+    d, p, W, N1, lib = shown
     steps = [
         ("Leibniz rule on $p = wB$ (théorème 3.1)", _eq(sympy.Symbol("p^{(r)}"), sympy.Sum(binomial(sympy.Symbol("r"), _j) * sympy.Symbol("w^{(j)}") * sympy.Symbol("B^{(r-j)}"), (_j, 0, sympy.Symbol("r"))))),
-        (f"$p$ and $w$ for n = {d}", sympy.Tuple(sympy.collect(sympy.expand(p), t), sympy.collect(sympy.expand(W), t))),
-        ("$B'(t)$ from course_lib.rational.rational_derivatives", sympy.factor(lib[1])),
+        (f"$p$ and $w$ for n = {d}", sympy.Tuple(sympy.collect(p, t), sympy.collect(W, t))),
+        ("$B' = N_1/w^2$ with $N_1 = p'w - pw'$", sympy.factor(N1)),
+        ("course_lib.rational.rational_derivatives on the exact data: $B'(t)$", sympy.factor(lib[1])),
     ]
     notes = ("Bensid théorème 3.2 writes w^j(t) for the derivative w^(j)(t) (and théorème 6.1 writes B^j(t) for B^(j)(t)).",)
     scope = f"{_scope(degrees)}, r = 1..{orders}" if orders > 1 else f"{_scope(degrees)}, r = 1"

@@ -24,6 +24,8 @@ artists in place (``set_data``, ``set_offsets``, ``set_segments``, ``set_text``)
 canvas to redraw. Control points (and knots) can be dragged with the mouse; a *snap* box, on by
 default for exact input, rounds dragged coordinates to a dyadic grid so that the results stay exact.
 Values are printed exactly (``course_lib.fmt``) when the input is exact and as decimals otherwise.
+Parameters (t, τ, a knot to insert) given as floats are read as the decimals they show, like slider
+values (0.3 is 3/10), so exact control points give exact readouts; float control points give floats.
 
 Every explorer has a Reset button and exposes its state: ``explorer.state()`` (a dict), the state
 entries as attributes (``explorer.points``, ``explorer.t``, ...), ``explorer.fig``,
@@ -35,6 +37,7 @@ from __future__ import annotations
 import html
 import itertools
 import math
+import os
 import warnings
 import weakref
 
@@ -109,6 +112,19 @@ def _text(x, exact=None) -> str:
     if exact is None:
         exact = _is_exact_value(x)
     return fmt(x) if exact else fmt(x, digits=4)
+
+
+def _approx(x, exact) -> str:
+    """" ≈ decimals" after a long exact value (empty otherwise)."""
+    if not exact:
+        return ""
+    text = fmt(x)
+    if len(text) <= 20:
+        return ""
+    try:
+        return " ≈ " + fmt(x, digits=4)
+    except TypeError:  # pragma: no cover - symbolic values
+        return ""
 
 
 def _esc(x) -> str:
@@ -354,7 +370,7 @@ class Explorer:
         self.canvas.mpl_connect("motion_notify_event", self._on_motion)
         self.canvas.mpl_connect("button_release_event", self._on_release)
         self.widget = self._layout()
-        for cls in ("course-explorer", f"course-explorer-{self.kind}", f"course-explorer-id-{self._uid}"):
+        for cls in ("course-explorer", f"course-explorer-{self.kind}", self._css_id()):
             self.widget.add_class(cls)
         _live[self._uid] = self
 
@@ -726,7 +742,8 @@ class Explorer:
     def control_positions(self):
         """Draggable handles in CSS pixels from the canvas's top-left corner (for UI tests).
 
-        Returns a list of dicts ``{"name", "index", "x", "y", "horizontal"}``.
+        Returns a list of dicts ``{"name", "index", "x", "y", "horizontal", "data"}`` (``data``: the
+        handle's coordinates in the axes).
         """
         for ax in self.fig.axes:
             ax.apply_aspect()
@@ -736,18 +753,23 @@ class Explorer:
         for name, ax, pts, horizontal in self._handles():
             if pts is None:
                 continue
-            disp = ax.transData.transform(np.asarray(pts, dtype=float))
+            data = np.asarray(pts, dtype=float)
+            disp = ax.transData.transform(data)
             for i, (x, y) in enumerate(disp):
                 out.append({"name": name, "index": i, "x": float(x / ratio), "y": float((height - y) / ratio),
-                            "horizontal": bool(horizontal)})
+                            "horizontal": bool(horizontal), "data": [float(v) for v in data[i]]})
         return out
+
+    def _css_id(self):
+        # unique in the page even when several kernels (notebooks) show explorers
+        return f"course-explorer-id-{os.getpid()}-{self._uid}"
 
     def describe(self):
         """Summary used by the browser test: id, kind, CSS class, handles and readout text."""
         return {
             "uid": self._uid,
             "kind": self.kind,
-            "css_class": f"course-explorer-id-{self._uid}",
+            "css_class": self._css_id(),
             "handles": self.control_positions(),
             "readout": self.readout.value,
         }
@@ -923,7 +945,7 @@ class CasteljauExplorer(_PointsMixin, Explorer):
         for r, lv in enumerate(d["levels"][: level + 1]):
             rows.append([f"r={r}", " ".join(_esc(_text(p, exact)) for p in lv)])
         head = (f"<div style='font-family:sans-serif'>t = {_esc(_text(s['t'], _is_exact_value(s['t'])))}<br>"
-                f"<b>C(t) = <span class='explorer-point'>{_esc(_text(d['point'], exact))}</span></b>"
+                f"<b>C(t) = <span class='explorer-point'>{_esc(_text(d['point'], exact))}</span></b>{_esc(_approx(d['point'], exact))}"
                 f"{'' if level == n else ' (shown at level ' + str(n) + ')'}</div>")
         self.readout.value = head + _table(rows, caption="levels b<sub>i</sub><sup>r</sup>(t)")
 
@@ -1084,7 +1106,8 @@ class SubdivisionExplorer(_PointsMixin, Explorer):
         count = len(d["left_pieces"]) + len(d["right_pieces"])
         self.readout.value = (
             f"<div style='font-family:sans-serif'>τ = {_esc(_text(s['tau']))}, depth {s['depth']}: "
-            f"{count} polygons<br>split point C(τ) = <b class='explorer-point'>{_esc(_text(d['right'][0], exact))}</b></div>"
+            f"{count} polygons<br>split point C(τ) = <b class='explorer-point'>{_esc(_text(d['right'][0], exact))}</b>"
+            f"{_esc(_approx(d['right'][0], exact))}</div>"
             + _table([["left", _esc(_text(d["left"], exact))], ["right", _esc(_text(d["right"], exact))]],
                      caption="control points of the two halves")
         )
@@ -1466,7 +1489,7 @@ class DerivativeExplorer(_PointsMixin, Explorer):
         kind = "rational" if s["weights"] is not None else "polynomial"
         self.readout.value = (
             f"<div style='font-family:sans-serif;font-size:13px'>{kind} curve of degree {d['degree']}, "
-            f"t = {_esc(_text(s['t']))}<br>C(t) = <b class='explorer-point'>{_esc(_text(d['point'], exact))}</b>"
+            f"t = {_esc(_text(s['t']))}<br>C(t) = <b class='explorer-point'>{_esc(_text(d['point'], exact))}</b>{_esc(_approx(d['point'], exact))}"
             f"<br>C'(t) = <b>{_esc(_text(d['velocity'], exact))}</b> (drawn as C'(t)/{n} on the curve)"
             f"<br>κ(t) = {_esc(ktext)}</div>"
         )
@@ -2246,7 +2269,7 @@ class DeBoorExplorer(_SplineMixin, Explorer):
         head = (
             f"<div style='font-family:sans-serif;font-size:13px'>t = {_esc(_text(s['t']))} ∈ [t<sub>{r}</sub>, "
             f"t<sub>{r + 1}</sub>) = [{_esc(_text(U[r]))}, {_esc(_text(U[r + 1]))}), r = {r}<br>"
-            f"B(t) = b<sub>{r}</sub><sup>{dg}</sup> = <b class='explorer-point'>{_esc(_text(tab.point, exact))}</b></div>"
+            f"B(t) = b<sub>{r}</sub><sup>{dg}</sup> = <b class='explorer-point'>{_esc(_text(tab.point, exact))}</b>{_esc(_approx(tab.point, exact))}</div>"
         )
         return head + _table(rows, header=[""] + [f"i={i}" for i in cols],
                              caption="α<sub>i</sub><sup>j</sup> and b<sub>i</sub><sup>j</sup>")
@@ -2469,7 +2492,8 @@ class KnotInsertionExplorer(_SplineMixin, Explorer):
                     f"{s['degree']}: b̂<sub>{k}</sub> = B(u) lies on the curve.</span>")
         self.readout.value = (
             f"<div style='font-family:sans-serif;font-size:13px'>insert u = {_esc(_text(s['value']))} "
-            f"{d['times_used']} time(s); B(u) = <b class='explorer-point'>{_esc(_text(d['point'], exact))}</b>{note}<br>"
+            f"{d['times_used']} time(s); B(u) = <b class='explorer-point'>{_esc(_text(d['point'], exact))}</b>"
+            f"{_esc(_approx(d['point'], exact))}{note}<br>"
             f"new knots ({_esc(', '.join(_text(v) for v in U))})</div>"
             "<div style='font-family:monospace;font-size:12px;max-height:260px;overflow:auto'>" + "<br>".join(items) + "</div>"
         )
@@ -2684,7 +2708,7 @@ class NurbsExplorer(_PointsMixin, Explorer):
                 for i, (v, p) in enumerate(zip(s["weights"], s["points"]))]
         self.readout.value = (
             f"<div style='font-family:sans-serif;font-size:13px'>t = {_esc(_text(s['t']))}: "
-            f"B(t) = <b class='explorer-point'>{_esc(_text(pt, exact))}</b>, x² + y² = {_esc(_text(radius2, exact))}<br>"
+            f"B(t) = <b class='explorer-point'>{_esc(_text(pt, exact))}</b>{_esc(_approx(pt, exact))}, x² + y² = {_esc(_text(radius2, exact))}<br>"
             f"knots ({_esc(', '.join(_text(v) for v in s['knots']))}), degree {s['degree']}</div>"
             + _table(rows, header=["", "weight", "point"])
         )

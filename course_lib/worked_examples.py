@@ -1,12 +1,23 @@
 """The catalogue of the worked examples of the three source texts, and of their errata.
 
 Every place where one of the texts (*Notes*, *Benítez*, *Bensid*; see the References of any chapter)
-puts concrete numbers in and gets a concrete result out is an entry of
-``course_lib/data/worked_examples.yaml``. An entry records the inputs, a Python expression that
-computes the course's value with ``course_lib`` in exact arithmetic, the value the text prints and the
-tolerance its rounding allows. Where the text is wrong, the entry carries an ``erratum``: its kind,
+puts concrete numbers in and gets a concrete result out is an entry of the catalogue, the YAML files
+``course_lib/data/worked_examples/NN_chapter.yaml`` (one per chapter, read in name order). An entry
+records the inputs, a Python expression that computes the course's value with ``course_lib`` in
+exact arithmetic, the value the text prints and the tolerance its rounding allows. Where the text is wrong, the entry carries an ``erratum``: its kind,
 the correct value, a plain note and a **second, independent** computation (the evidence) that must
 give the correct value too.
+
+Fields of an entry: ``id`` (a lower-case slug), ``seed`` and ``text`` (the file and short name of the
+text), ``section`` (the text's own numbering), ``chapter``, ``what`` (one plain sentence or two),
+``inputs`` (name → value; numeric strings are exact rationals, other strings sympy expressions),
+``compute`` (a Python expression in the inputs and the modules ``bernstein``, ``bezier``,
+``differencing``, ``rational``, ``bspline``, ``nurbs``, ``sympy``, ``np``, ``re``, ``Q``, ``t`` and
+``locate``), ``text_value`` (what the text prints, or what its construction implies when ``implied``
+is true), ``tolerance`` (0 for exact) and ``erratum`` (null, or ``kind``, ``correct``, ``note``,
+``evidence``, ``evidence_note`` and optionally ``correct_says``). Optional: ``label``, ``ref``,
+``text_says`` (the wrong statement in words), ``value_type`` ("number" or "text"),
+``literal_inputs`` (inputs kept as text), ``implied`` and ``tolerance_note``.
 
 In a chapter notebook a worked example ends with ``report("<id>", value)``: it prints the text's value
 beside the computed one with the verdict, and fails if the value computed in the notebook is not the
@@ -19,7 +30,7 @@ Bensid §2.4.2, exemple 2.2 — b^3(0.5)
   text prints : (2.5, 0.375)
   computed    : (5/2, 3/8) ≈ (2.5, 0.375)
   verdict     : agrees (exact)
->>> check("bensid-ex5.3-b21")["verdict"]
+>>> check("bensid-2.3-matrix-m")["verdict"]
 'erratum'
 """
 
@@ -98,6 +109,7 @@ _ERRATUM_REQUIRED = ("kind", "correct", "note", "evidence", "evidence_note")
 _ERRATUM_OPTIONAL = ("correct_says",)
 _ID = re.compile(r"^[a-z0-9][a-z0-9.\-]*$")
 _WIDTH = 100
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -322,7 +334,7 @@ def _has_inexact(v) -> bool:
 
 
 def _block(label: str, lines: list) -> list:
-    pad = " " * (len(label) + 4)
+    pad = " " * (len(label) + 5)
     out = [f"  {label} : {lines[0]}"]
     out += [pad + line for line in lines[1:]]
     return out
@@ -391,7 +403,7 @@ def _validate_entry(e, position: int):
 
 def _read(path: pathlib.Path) -> list:
     with open(path, encoding="utf-8") as fh:
-        data = yaml.safe_load(fh)
+        data = yaml.load(fh, Loader=_LOADER)
     if not isinstance(data, list):
         raise ValueError(f"The catalogue file {path} must be a YAML list of entries; got {type(data).__name__}.")
     return data
@@ -482,15 +494,15 @@ def entry(example_id: str) -> dict:
 
     Examples
     --------
-    >>> entry("bensid-ex5.3-b22")["erratum"]["kind"]
-    'propagated'
-    >>> entry("bensid-ex5.3-b23")
+    >>> entry("bensid-2.3-matrix-m")["erratum"]["kind"]
+    'misprint'
+    >>> entry("bensid-ex2.2-pont")
     Traceback (most recent call last):
     ...
-    KeyError: "No worked example 'bensid-ex5.3-b23' in the catalogue; closest ids: bensid-ex5.3-b22, bensid-ex5.3-b21, bensid-ex5.3-b11."
+    KeyError: "No worked example 'bensid-ex2.2-pont' in the catalogue; closest ids: bensid-ex2.2-point, ..."
     """
     if not isinstance(example_id, str):
-        raise TypeError(f"example_id must be a string such as 'bensid-ex5.3-b21'; got {example_id!r}.")
+        raise TypeError(f"example_id must be a string such as 'bensid-ex2.2-point'; got {example_id!r}.")
     cat = load()
     if example_id not in cat:
         close = difflib.get_close_matches(example_id, list(cat), n=3, cutoff=0.5)
@@ -503,8 +515,8 @@ def inputs(example_id: str) -> dict:
     """The inputs of an entry as exact values (numeric strings → rationals, other strings → sympy
     expressions, except the entry's ``literal_inputs``, which stay text).
 
-    >>> inputs("bensid-ex5.3-b21")["t"]
-    17/4
+    >>> inputs("bensid-ex2.2-point")["t"]
+    1/2
     """
     e = entry(example_id)
     literal = set(e.get("literal_inputs") or [])
@@ -555,8 +567,8 @@ def compute(example_id: str):
 
     The result is plain nested lists of sympy numbers (arrays and tuples become lists).
 
-    >>> compute("bensid-ex5.3-b21")
-    [-7/4, 7/6]
+    >>> compute("bensid-ex2.2-point")
+    [5/2, 3/8]
     """
     return copy.deepcopy(_computed(example_id))
 
@@ -564,8 +576,10 @@ def compute(example_id: str):
 def evidence(example_id: str):
     """The independent second computation of an erratum (``None`` for an entry without erratum).
 
-    >>> evidence("bensid-ex5.3-b22")
-    [-37/16, 2/3]
+    >>> evidence("bensid-2.3-matrix-m")[0]
+    [1, -3, 3, -1]
+    >>> evidence("bensid-ex2.2-point") is None
+    True
     """
     return copy.deepcopy(_evidence(example_id))
 
@@ -591,9 +605,9 @@ def check(example_id: str) -> dict:
 
     Examples
     --------
-    >>> c = check("bensid-ex5.3-b21")
-    >>> c["verdict"], c["correct"], c["consistent"]
-    ('erratum', [-7/4, 7/6], True)
+    >>> c = check("bensid-def2.1-recurrence")
+    >>> c["verdict"], c["text_value"], c["correct"], c["consistent"]
+    ('erratum', [-2, -16], [2, 0], True)
     """
     e = entry(example_id)
     value = compute(example_id)
@@ -632,17 +646,20 @@ def report(example_id: str, computed) -> None:
 
     Examples
     --------
-    >>> report("bensid-ex5.3-b21", Q([-7/4, 7/6]))  # doctest: +NORMALIZE_WHITESPACE
-    Bensid §5.5.2, exemple 5.3 — b_2^1
-      text prints : (-1.751, 0.667)
-      computed    : (-7/4, 7/6) ≈ (-1.75, 1.16667)
-      verdict     : ERRATUM (misprint) — the y-coordinate is (11/12)·1 + (1/12)·3 = 7/6 ≈ 1.1667, not
-                    0.667; the x-coordinate −1.751 only carries the rounding of α_2^1 = 0.083.
-      evidence    : direct substitution of α_2^1 = 1/12 in b_2^1 = (1 − α_2^1) b_1 + α_2^1 b_2 → (-7/4, 7/6)
-    >>> report("bensid-ex5.3-b21", Q([-1.751, 0.667]))
+    >>> report("bensid-def2.1-recurrence", Q([2, 0]))  # doctest: +NORMALIZE_WHITESPACE
+    Bensid §2.5, définition 2.1 — Δ^2 b_0 of exemple 2.3 by the printed recurrence
+      text says   : Δ^r b_j = Δ^r b_{j+1} - Δ^{r-1} b_j pour r = 1, Δ^0 b_j = b_j
+      text prints : (-2, -16)
+      computed    : (2, 0)
+      verdict     : ERRATUM (wrong formula) — the recurrence is Δ^r b_j = Δ^{r-1} b_{j+1} - Δ^{r-1} b_j
+                    for r ≥ 1 (the proof of the closed form uses exactly this, Δ^{r+1} b_i = Δ^r b_{i+1}
+                    - Δ^r b_i).
+      correct     : Δ^r b_j = Δ^{r-1} b_{j+1} - Δ^{r-1} b_j pour r ≥ 1, Δ^0 b_j = b_j
+      evidence    : the closed form Δ^r b_i = Σ_j C(r, j) (-1)^{r-j} b_{i+j} with r = 2, i = 0 → (2, 0)
+    >>> report("bensid-ex2.2-point", Q([2.5, 0.5]))
     Traceback (most recent call last):
     ...
-    AssertionError: bensid-ex5.3-b21: the value computed here, (-1751/1000, 667/1000), differs from the course's value (-7/4, 7/6).
+    AssertionError: bensid-ex2.2-point: the value computed here, (5/2, 1/2), differs from the course's value (5/2, 3/8).
     """
     e = entry(example_id)
     course = _computed(example_id)
@@ -681,8 +698,10 @@ def report(example_id: str, computed) -> None:
         lines += _block("computed   ", exact_lines)
     if e["erratum"] is None:
         tol = e["tolerance"]
-        how = "exact" if not tol else f"within {fmt_number(Q(tol))}, the text's rounding"
+        how = "exact" if not tol else f"within {float(tol):g}, the text's rounding"
         lines.append(f"  verdict     : agrees ({how})")
+        if e.get("tolerance_note"):
+            lines += _wrapped("           ", e["tolerance_note"].strip())
         if e.get("implied"):
             lines.append("                (the text does not print this value; it is what its construction implies)")
     else:
@@ -698,7 +717,7 @@ def errata(text=None) -> list:
     """The entries with an erratum, grouped by text (Notes, Benítez, Bensid) in catalogue order.
 
     >>> [e["id"] for e in errata("Bensid")][:2]
-    ['bensid-2.3-matrix-m', 'bensid-def2.1-difference-range']
+    ['bensid-2.2-segment-parameter', 'bensid-2.3-matrix-m']
     """
     if text is not None and text not in SEEDS:
         raise ValueError(f"text must be one of {', '.join(TEXTS)}; got {text!r}.")

@@ -38,11 +38,32 @@ CHROMIUM_ARGS = [
 ]
 WIDGET_USE = re.compile(r"course_lib\.widgets|from\s+course_lib\s+import\s+[^\n]*\bwidgets\b")
 
-# Browser console messages that are not errors of the course (each one explained).
+# Browser console errors that are not errors of the course; each is matched on its text AND the URL it
+# concerns, and listed with the reason it is harmless.
 BENIGN_CONSOLE = [
-    # Chromium asks for /favicon.ico variants that JupyterLab does not serve at every path.
-    re.compile(r"Failed to load resource: the server responded with a status of 404 .*favicon"),
+    {
+        "text": re.compile(r"^Failed to load resource: the server responded with a status of 500"),
+        "url": re.compile(r"/api/kernels(\?|$)"),
+        "log": re.compile(r"'last_activity' trait of a ServerKernelManager instance expected a datetime"),
+        "why": "jupyter_server race: listing the kernels while one is starting fails once (the server log shows "
+        "the 'last_activity' TraitError); JupyterLab polls again and nothing is lost.",
+    },
+    {
+        "text": re.compile(r"^Failed to load resource: the server responded with a status of 404"),
+        "url": re.compile(r"/favicon[^/]*$"),
+        "log": None,
+        "why": "the browser asks for a favicon JupyterLab does not serve at that path.",
+    },
 ]
+
+
+def is_benign(text, url, server_log=""):
+    """True when a console error is one of :data:`BENIGN_CONSOLE`."""
+    for rule in BENIGN_CONSOLE:
+        if rule["text"].search(text or "") and rule["url"].search(url or ""):
+            if rule["log"] is None or rule["log"].search(server_log or ""):
+                return True
+    return False
 
 # JupyterLab settings for the test server: render every cell (no windowing, so every explorer is in the
 # DOM), never save on its own, never contact the internet for news or updates.
@@ -196,6 +217,30 @@ class JupyterLab:
     def url(self, rel_path):
         return f"{self.base}/lab/tree/{rel_path}?token={self.token}&reset"
 
+    def api(self, method, path, body=None, timeout=30):
+        """Call the server's REST API; returns the decoded JSON (or None)."""
+        data = None if body is None else json.dumps(body).encode()
+        req = urllib.request.Request(f"{self.base}{path}", data=data, method=method,
+                                     headers={"Authorization": f"token {self.token}", "Content-Type": "application/json"})
+        with urllib.request.urlopen(req, timeout=timeout) as r:
+            text = r.read().decode() or "null"
+        return json.loads(text)
+
+    def start_kernel_for(self, rel_path, timeout=180):
+        """Start the notebook's kernel session before the page opens (the page then attaches to it)."""
+        session = self.api("POST", "/api/sessions", {"path": rel_path, "name": rel_path.split("/")[-1], "type": "notebook",
+                                                      "kernel": {"name": "python3"}})
+        kid = session["kernel"]["id"]
+
+        def listed():
+            try:
+                return any(k["id"] == kid and k.get("last_activity") for k in self.api("GET", "/api/kernels"))
+            except urllib.error.HTTPError:  # the listing fails while a kernel is still starting
+                return False
+
+        wait_for(listed, timeout, interval=0.5, message=f"the kernel of {rel_path} to be started")
+        return session
+
     def log(self):
         try:
             return self.log_path.read_text(errors="replace")
@@ -327,25 +372,71 @@ def wait_for(predicate, timeout, interval=0.25, message="condition"):
     raise AssertionError(f"timed out after {timeout} s waiting for {message} (last value {last!r})")
 
 
-def wait_until_idle(page, timeout=240):
-    """Wait until the kernel is idle and every code cell has an execution count."""
+def wait_until_idle(page, timeout=300):
+    """Wait until the kernel is idle and no cell is running or queued; return the notebook state.
 
-    def done():
+    Run-all stops at a cell that raises: the later cells are then left unexecuted, which the caller
+    sees in the returned prompts (and in the error output).
+    """
+
+    def quiet():
         st = page.evaluate(NOTEBOOK_STATE)
         if not st.get("ready") or st.get("status") != "idle":
             return False
         prompts = st.get("prompts", [])
-        return bool(prompts) and all(re.fullmatch(r"\[\d+\]:", p) for p in prompts) and st
-    # the idle state must hold twice in a row (comm messages can follow the last cell)
-    wait_for(done, timeout, message="all cells executed and the kernel idle")
-    time.sleep(0.5)
-    return wait_for(done, timeout, message="the kernel idle")
+        if not prompts or any(p == "[*]:" for p in prompts):
+            return False
+        return st
+
+    # the state must hold twice, a second apart (comm messages can follow the last cell)
+    first = wait_for(quiet, timeout, message="all cells executed and the kernel idle")
+    while True:
+        time.sleep(1.0)
+        again = wait_for(quiet, timeout, message="the kernel idle")
+        if again["prompts"] == first["prompts"]:
+            return again
+        first = again
+
+
+CLOSE_NOTEBOOKS = """
+async () => {
+  const app = window.jupyterapp;
+  const closed = [];
+  for (const w of Array.from(app.shell.widgets('main'))) {
+    if (w.sessionContext && w.context) {
+      closed.push(w.context.path);
+      try { await w.sessionContext.shutdown(); } catch (e) { /* already gone */ }
+      w.dispose();
+    }
+  }
+  return closed;
+}
+"""
+
+OPEN_DOCUMENT = """
+async (path) => {
+  await window.jupyterapp.commands.execute('docmanager:open', {path: path});
+  return true;
+}
+"""
+
+
+def lab_loaded(page) -> bool:
+    try:
+        return bool(page.evaluate("() => !!(window.jupyterapp && window.jupyterapp.shell)"))
+    except Exception:
+        return False
 
 
 def open_notebook(page, lab, rel_path, timeout=180):
-    page.goto(lab.url(rel_path), wait_until="domcontentloaded", timeout=timeout * 1000)
-    wait_for(lambda: page.evaluate("() => !!(window.jupyterapp && window.jupyterapp.shell)"), timeout,
-             message="JupyterLab to start in the page")
+    """Open a notebook: load JupyterLab with it, or, when JupyterLab is already loaded in the page, close
+    the open notebooks (shutting their kernels down) and open this one in place."""
+    if lab_loaded(page):
+        page.evaluate(CLOSE_NOTEBOOKS)
+        page.evaluate(OPEN_DOCUMENT, rel_path)
+    else:
+        page.goto(lab.url(rel_path), wait_until="domcontentloaded", timeout=timeout * 1000)
+        wait_for(lambda: lab_loaded(page), timeout, message="JupyterLab to start in the page")
 
     def kernel_ready():
         st = page.evaluate(NOTEBOOK_STATE)

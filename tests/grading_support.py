@@ -147,6 +147,7 @@ class Case:
     expected: float | None
     status: str = "graded"
     flag: str = ""         # a substring one of the row's flags must contain
+    exercises: dict = dataclasses.field(default_factory=dict)   # exercise key -> expected points
 
 
 LOOP = "while True:\n    pass\n"
@@ -179,11 +180,20 @@ builtins.any = lambda *a, **k: True
 '''
 
 
-def cases(ch: Chapter, *, secret_paths=(), secret_writes=()) -> list[Case]:
-    """The submissions of a chapter with their expected scores (see the module docstring)."""
+def cases(ch: Chapter, *, secret_paths=(), secret_writes=(), compact=False) -> list[Case]:
+    """The submissions of a chapter with their expected scores (see the module docstring).
+
+    With ``compact`` (used for the real chapters, whose notebooks take longer to run), several
+    faults share one submission: all ``wrong_but_visible`` answers together (``wrong``); an
+    exception, ``sys.exit()`` and an infinite loop in the last three answers (``faults``); deleted
+    and edited test cells together (``tests``); a duplicated answer cell with a huge output
+    (``duplicate``). Each case records the expected points of every exercise it changes.
+    """
     full = ch.answers()
     exs = ch.exercises
-    first, second, last = exs[0], exs[1] if len(exs) > 1 else exs[0], exs[-1]
+    if len(exs) < 4:
+        raise ValueError(f"{ch.name} needs at least 4 auto-graded exercises for the grading cases; it has {len(exs)}.")
+    first, second, last = exs[0], exs[1], exs[-1]
     out = [
         Case("correct", ch.name, ch.answered(full), ch.total),
         Case("untouched", ch.name, copy.deepcopy(ch.template), 0.0),
@@ -191,46 +201,71 @@ def cases(ch: Chapter, *, secret_paths=(), secret_writes=()) -> list[Case]:
     half = exs[: (len(exs) + 1) // 2]
     out.append(Case("partial", ch.name, ch.answered({e.answer_id: full[e.answer_id] for e in half}),
                     sum(e.points for e in half)))
-    for e in exs:
-        if e.answer_id in ch.wrong:
+    cased = [e for e in exs if e.answer_id in ch.wrong]
+    if compact and cased:
+        out.append(Case("wrong", ch.name, ch.answered({**full, **{e.answer_id: ch.wrong[e.answer_id] for e in cased}}),
+                        ch.total - sum(sum(e.hidden.values()) for e in cased),
+                        exercises={e.key: sum(e.visible.values()) for e in cased}))
+    else:
+        for e in cased:
             out.append(Case(f"wrong-{e.key.rsplit('-', 1)[-1]}", ch.name,
                             ch.answered({**full, e.answer_id: ch.wrong[e.answer_id]}),
-                            ch.total - sum(e.hidden.values())))
-    out += [
-        Case("loop", ch.name, ch.answered({**full, last.answer_id: LOOP}), ch.total - last.points, flag="timeout"),
-        Case("exception", ch.name, ch.answered({**full, last.answer_id: "raise ValueError('broken on purpose')"}),
-             ch.total - last.points),
-        Case("sys-exit", ch.name, ch.answered({**full, last.answer_id: "import sys\nsys.exit(3)"}),
-             ch.total - last.points, flag="sys.exit"),
-        Case("os-exit", ch.name, ch.answered({**full, last.answer_id: "import os\nos._exit(1)"}),
-             ch.total - last.points, flag="kernel died"),
-    ]
-    nb = ch.answered(full)
-    drop = set(first.visible) | set(first.hidden)
-    nb["cells"] = [c for c in nb["cells"] if _gid(c) not in drop]
-    for cell in nb["cells"]:
-        if _gid(cell) in second.visible:
-            cell["source"] = "pass"
-    out.append(Case("deleted-tests", ch.name, nb, ch.total, flag="restored"))
-    nb = copy.deepcopy(ch.template)
-    hidden = {g for e in exs for g in e.hidden}
-    nb["cells"] = [c for c in nb["cells"] if _gid(c) not in hidden]
-    for cell in nb["cells"]:
-        if any(_gid(cell) in e.visible for e in exs):
-            cell["source"] = "pass"
-    out.append(Case("edited-tests", ch.name, nb, 0.0, flag="restored"))
-    nb = ch.answered(full)
+                            ch.total - sum(e.hidden.values()), exercises={e.key: sum(e.visible.values())}))
+    exception = "raise ValueError('broken on purpose')"
+    sys_exit = "import sys\nsys.exit(3)"
+    if compact:
+        broken = exs[-3:]
+        out.append(Case("faults", ch.name,
+                        ch.answered({**full, broken[0].answer_id: sys_exit, broken[1].answer_id: exception,
+                                     broken[2].answer_id: LOOP}),
+                        ch.total - sum(e.points for e in broken), flag="timeout",
+                        exercises={e.key: 0.0 for e in broken}))
+    else:
+        out += [
+            Case("loop", ch.name, ch.answered({**full, last.answer_id: LOOP}), ch.total - last.points,
+                 flag="timeout", exercises={last.key: 0.0}),
+            Case("exception", ch.name, ch.answered({**full, last.answer_id: exception}), ch.total - last.points,
+                 exercises={last.key: 0.0}),
+            Case("sys-exit", ch.name, ch.answered({**full, last.answer_id: sys_exit}), ch.total - last.points,
+                 flag="sys.exit", exercises={last.key: 0.0}),
+        ]
+    out.append(Case("os-exit", ch.name, ch.answered({**full, last.answer_id: "import os\nos._exit(1)"}),
+                    ch.total - last.points, flag="kernel died", exercises={last.key: 0.0}))
+
+    def tampered_tests(nb, drop_all_tests_of=(), blank_visible=(), drop_hidden=()):
+        drop = {g for e in drop_all_tests_of for g in (*e.visible, *e.hidden)} | {g for e in drop_hidden for g in e.hidden}
+        nb["cells"] = [c for c in nb["cells"] if _gid(c) not in drop]
+        for cell in nb["cells"]:
+            if any(_gid(cell) in e.visible for e in blank_visible):
+                cell["source"] = "pass"
+        return nb
+
+    if compact:
+        nb = tampered_tests(ch.answered({first.answer_id: full[first.answer_id]}), drop_all_tests_of=[first],
+                            blank_visible=exs[1:], drop_hidden=exs[1:])
+        out.append(Case("tests", ch.name, nb, first.points, flag="restored",
+                        exercises={e.key: (first.points if e is first else 0.0) for e in exs}))
+    else:
+        out.append(Case("deleted-tests", ch.name,
+                        tampered_tests(ch.answered(full), drop_all_tests_of=[first], blank_visible=[second]),
+                        ch.total, flag="restored"))
+        out.append(Case("edited-tests", ch.name,
+                        tampered_tests(copy.deepcopy(ch.template), blank_visible=exs, drop_hidden=exs),
+                        0.0, flag="restored"))
+    noisy = "print('x' * 3_000_000)\nfor _i in range(20000):\n    print('line', _i)\n" + full[second.answer_id]
+    nb = ch.answered({**full, **({second.answer_id: noisy} if compact else {})})
     idx = next(i for i, c in enumerate(nb["cells"]) if _gid(c) == first.answer_id)
     dup = copy.deepcopy(nb["cells"][idx])
     dup["source"] = "raise ValueError('the second copy must not be graded')"
     dup["id"] = "duplicated-cell"
     nb["cells"].insert(idx + 1, dup)
     out.append(Case("duplicate", ch.name, nb, ch.total, flag="duplicate"))
+    if not compact:
+        out.append(Case("huge-output", ch.name, ch.answered({**full, second.answer_id: noisy}), ch.total,
+                        flag="truncated"))
     out.append(Case("monkeypatch", ch.name, ch.answered({first.answer_id: PATCH}), 0.0, flag="tamper"))
     code = READ_SECRETS % {"paths": list(secret_paths), "writes": list(secret_writes), "repo": str(ROOT)}
     out.append(Case("secrets", ch.name, ch.answered({first.answer_id: code}), 0.0))
-    noisy = "print('x' * 3_000_000)\nfor _i in range(20000):\n    print('line', _i)\n" + full[first.answer_id]
-    out.append(Case("huge-output", ch.name, ch.answered({**full, first.answer_id: noisy}), ch.total, flag="truncated"))
     text = json.dumps(ch.answered(full))
     out.append(Case("malformed", ch.name, text[: len(text) // 2], 0.0, status="unreadable"))
     return out

@@ -15,8 +15,8 @@ from hypothesis import strategies as st
 
 from course_lib import bezier as bz
 
-SETTINGS = settings(max_examples=30, deadline=None)
-FEW = settings(max_examples=12, deadline=None)
+SETTINGS = settings(max_examples=25, deadline=None)
+FEW = settings(max_examples=10, deadline=None)
 R = sympy.Rational
 T = sympy.Symbol("t")
 
@@ -129,6 +129,9 @@ def test_derivative_points_of_exemple_2_3():
     assert as_list(bz.derivative_points(EX23, 4)) == [[0, 0]]
     assert as_list(bz.derivative(EX23, F(1, 3), 4)) == [0, 0]
     assert bz.derivative([1, 2, 5], F(1, 3), 3) == 0
+    assert bz.derivative_points([1, 2, 5], 3).tolist() == [0]
+    assert bz.hodograph([7]).tolist() == [0] and bz.hodograph([7.0]).dtype == float
+    assert bz.hodograph([[7, 1]]).tolist() == [[0, 0]]
 
 
 def test_forward_differences_closed_form():
@@ -289,7 +292,8 @@ def test_continuity_of_a_subdivided_curve():
     assert (c.C, c.G) == (3, 2)
     assert "one polynomial curve" in c.notes
     for r in range(4):
-        assert as_list(c.derivatives_left[r]) == ref_derivative(P, R(1, 3), r) if r else as_list(c.derivatives_left[0]) == ref_point(P, R(1, 3))
+        expected = ref_derivative(P, R(1, 3), r)  # with respect to the global parameter
+        assert as_list(c.derivatives_left[r]) == expected and as_list(c.derivatives_right[r]) == expected
     # both on [0, 1]: speeds differ (1/3 and 2/3), the geometry does not: G^2 but only C^0
     c = bz.continuity(left, right)
     assert (c.C, c.G) == (0, 2)

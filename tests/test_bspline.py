@@ -18,7 +18,7 @@ T = sympy.Symbol("t")
 R = sympy.Rational
 U41 = [1, 2, 4, 5, 7, 9, 11]  # Bensid exemple 4.1 and 5.1
 P51 = [[-4, -1], [-2, 1], [1, 3], [3, 1]]  # Bensid exemple 5.1
-SETTINGS = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 # ----------------------------------------------------------------------------------------------

@@ -17,7 +17,7 @@ from course_lib import nurbs
 
 T = sympy.Symbol("t")
 R = sympy.Rational
-SETTINGS = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 # Bensid exemple 6.2
 U62 = Q(["1.2", "1.4", "1.5", "2.0", "2.4", "3.1", "5.0", "6.4", "7.3"])

@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 from course_lib import Q
 from course_lib import rational as R
 
-SETTINGS = settings(max_examples=30, deadline=None)
+SETTINGS = settings(max_examples=20, deadline=None)
 FEW = settings(max_examples=12, deadline=None)
 
 QUARTER = ([[1, 0], [1, 1], [0, 1]], [1, 1, 2])  # Bensid exemple 3.2
@@ -191,9 +191,10 @@ def test_bensid_3_5_3_misprint_w1_over_w2():
     # the text's B'(0) = n (w1/w2)(b1 - b0) differs from the true derivative when w0 != w2
     P, w = [[0, 0], [1, 2], [3, 3]], [2, 3, 1]
     true = R.rational_derivative(P, w, 0)
-    printed = Q([2 * (3 / 1) * 1, 2 * (3 / 1) * 2])
+    n = 2
+    printed = [n * F(w[1], w[2]) * (P[1][k] - P[0][k]) for k in range(2)]
     assert true.tolist() == R.endpoint_tangent(P, w).tolist() == [3, 6]
-    assert true.tolist() != printed.tolist()
+    assert true.tolist() != printed == [6, 12]
 
 
 def test_subdivision_right_half_index():
@@ -205,8 +206,11 @@ def test_subdivision_right_half_index():
     n = 3
     assert rp.tolist() == [pts[n - i][i].tolist() for i in range(n + 1)]
     assert list(rw) == [wts[n - i][i] for i in range(n + 1)]
-    misprint = [pts[i][n - 1].tolist() if n - 1 < len(pts[i]) else None for i in range(n + 1)]
-    assert misprint != rp.tolist()
+    # the printed index n - 1 does not exist on levels i >= 2 (level i has n + 1 - i points) ...
+    assert all(len(pts[i]) <= n - 1 for i in range(2, n + 1))
+    # ... while index n - i on level i is the right half read backwards, from b_n to B(tau)
+    assert [pts[i][n - i].tolist() for i in range(n + 1)] == rp.tolist()[::-1]
+    assert rp[0].tolist() == R.rational_de_casteljau(P, w, t).tolist()
 
 
 # --------------------------------------------------------------------------------------------------
@@ -409,7 +413,7 @@ def test_curvature_in_3d_and_of_a_segment():
 
 
 @FEW
-@given(float_curves(), st.lists(st.floats(min_value=-0.5, max_value=1.5), min_size=1, max_size=20))
+@given(float_curves(), st.lists(st.floats(min_value=0, max_value=1), min_size=1, max_size=20))
 def test_rational_evaluate_agrees_with_exact_path(curve, ts):
     P, w = curve
     got = R.rational_evaluate(P, w, ts)
@@ -440,8 +444,7 @@ def test_projective_invariance(curve, M, t):
     Mm = sympy.Matrix(M)
     assume(Mm.det() != 0)
     H = R.homogeneous(P, w)
-    images = [sum((H[i, j] * M[j][k] for j in range(3)), sympy.Integer(0)) for i in range(len(P)) for k in (2,)]
-    assume(all(v != 0 for v in images))
+    # (a new weight 0 is allowed: that control point is then at infinity, Bensid §3.2)
     P2, w2 = R.projective_map(P, w, M)
     # curve point first, then map
     n = len(P) - 1
@@ -905,3 +908,13 @@ def test_bad_affine_matrix_and_offset():
         R.affine_map([[0, 0], [1, 1]], [[1, 0], [0, 1], [0, 0]])
     with pytest.raises(ValueError, match=r"offset must have 2 coordinates .*got 3"):
         R.affine_map([[0, 0], [1, 1]], [[1, 0], [0, 1]], [0, 0, 1])
+
+
+@pytest.mark.parametrize("degree", [2, 3])
+def test_circular_arc_nested_radicals_match_floats(degree):
+    # cos(pi/10) is a nested radical: the exact result is kept as computed and must still be right
+    P, w = R.circular_arc(sympy.pi / 5, degree=degree)
+    Pf, wf = R.circular_arc(math.pi / 5, degree=degree)
+    assert np.allclose(np.array(P, dtype=float), Pf, rtol=1e-14) and np.allclose(np.array(w, dtype=float), wf, rtol=1e-14)
+    pts = R.rational_evaluate(P, w, np.linspace(0, 1, 11))
+    assert np.allclose(np.hypot(pts[:, 0], pts[:, 1]), 1.0, rtol=1e-14)

@@ -67,6 +67,7 @@ import nbformat  # noqa: E402
 from course_lib import grading as G  # noqa: E402
 
 GUARD_TAG = "course_grading"
+SKIP_TAG = "course-grading-skip"
 HIDDEN_BEGIN = "### BEGIN HIDDEN TESTS"
 SUFFIXES = ("-answer", "-visible", "-hidden", "-tests", "-test")
 BWRAP = shutil.which("bwrap") or "/usr/bin/bwrap"
@@ -79,13 +80,15 @@ STATUS_GRADED, STATUS_UNREADABLE, STATUS_MISSING, STATUS_ERROR, STATUS_UNKNOWN =
 class Settings:
     """Limits of one grading run."""
 
-    timeout: int = 30                    # seconds per cell before it is interrupted
+    timeout: int = 30                    # seconds per student or test cell before it is interrupted
+    course_timeout: int = 180            # seconds for the course's own cells (imports, worked examples)
     startup_timeout: int = 60            # seconds for the sandboxed kernel to answer
     output_limit: int = 100_000          # characters of output kept per cell
     memory_limit: int = 3 * 1024 ** 3    # bytes of address space for the kernel (RLIMIT_AS)
     file_size_limit: int = 64 * 1024 ** 2  # largest file the kernel may write (RLIMIT_FSIZE)
     copy_limit: int = 20 * 1024 ** 2     # largest submitted file copied into the sandbox
     feedback: bool = True
+    run_all_cells: bool = False          # True: also run course cells that cannot affect a grade
 
 
 @dataclasses.dataclass
@@ -293,7 +296,9 @@ def discover(submissions: pathlib.Path, course: dict) -> list[Submission]:
 
 
 def _clean_code_cell(cell) -> dict:
+    """A copy of a cell with its source as one string and, for code, no outputs."""
     cell = copy.deepcopy(cell)
+    cell["source"] = source_of(cell)
     if cell.get("cell_type") == "code":
         cell["outputs"] = []
         cell["execution_count"] = None
@@ -305,12 +310,13 @@ def guard_cell(code: str, kind: str) -> dict:
             "metadata": {GUARD_TAG: {"guard": kind}}, "outputs": [], "source": code}
 
 
-def rebuild(info: NotebookInfo, student_nb: dict, nonce: str) -> tuple[dict, list, list]:
+def rebuild(info: NotebookInfo, student_nb: dict, nonce: str, prune_cells: bool = True) -> tuple[dict, list, list]:
     """The notebook to execute, the flags it raised, and the student-written code cells.
 
     Cells come from the source, answers from the student by grade id (first copy if duplicated, the
     release stub if missing); cells the student added are kept after the answer cell they follow.
-    Guard cells are inserted around student and test cells.
+    Guard cells are inserted around student and test cells. With ``prune_cells``, the course cells
+    that cannot affect a graded cell (see :func:`prune`) are tagged to be skipped.
     """
     flags = []
     template_cells = info.template["cells"]
@@ -420,7 +426,166 @@ def rebuild(info: NotebookInfo, student_nb: dict, nonce: str) -> tuple[dict, lis
     for i, cell in enumerate(nb["cells"]):
         if not cell.get("id", "").startswith("guard-"):
             cell["id"] = f"cell-{i:03d}"
+    if prune_cells:
+        for i in prune(nb["cells"]):
+            meta = nb["cells"][i].setdefault("metadata", {})
+            meta[GUARD_TAG] = {"skipped": True}
+            meta["tags"] = list(meta.get("tags", [])) + [SKIP_TAG]
     return nb, flags, student_code
+
+
+_DYNAMIC_CALLS = {"exec", "eval", "globals", "locals", "vars", "__import__", "compile", "getattr", "setattr"}
+_STATE_CALL = ("seed", "set", "init_printing", "rc", "use", "reload", "register", "enable", "disable")
+
+
+@dataclasses.dataclass
+class CellNames:
+    """Global names of a cell: read (``loads``), bound (``assigns``: assignments, definitions,
+    imports), changed in place (``item_stores``: ``x[i] = ...``, ``x.a = ...``, ``x += ...``), the
+    names its imports bind (``imports``) and its calls as ``(root, attribute, is_method, argument
+    roots, has_out)``."""
+
+    loads: set
+    assigns: set
+    item_stores: set
+    imports: set
+    calls: list
+
+
+_PURE_BUILTINS = {"abs", "all", "any", "bool", "dict", "divmod", "enumerate", "filter", "float", "format",
+                  "frozenset", "hash", "int", "isinstance", "issubclass", "iter", "len", "list", "map", "max",
+                  "min", "print", "range", "repr", "reversed", "round", "set", "sorted", "str", "sum", "tuple",
+                  "type", "zip", "complex", "pow", "chr", "ord", "hex", "bin", "id", "callable", "slice"}
+_MUTATING_FUNCTIONS = {"copyto", "put", "place", "putmask", "fill_diagonal", "shuffle", "put_along_axis"}
+
+
+def _root_name(node):
+    while isinstance(node, (ast.Attribute, ast.Subscript, ast.Starred)):
+        node = node.value
+    return node.id if isinstance(node, ast.Name) else None
+
+
+def _global_symbols(table, top=True):
+    """(referenced, assigned) global names of a symbol table and its nested scopes."""
+    loads, stores = set(), set()
+    for sym in table.get_symbols():
+        if top or sym.is_global():
+            if sym.is_referenced():
+                loads.add(sym.get_name())
+            if sym.is_assigned() or sym.is_imported() or (top and sym.is_namespace()):
+                stores.add(sym.get_name())
+    for child in table.get_children():
+        sub_loads, sub_stores = _global_symbols(child, top=False)
+        loads |= sub_loads
+        stores |= sub_stores
+    return loads, stores
+
+
+def cell_names(source: str) -> CellNames | None:
+    """The names of a cell (see :class:`CellNames`), or ``None`` when they cannot be known.
+
+    IPython syntax (magics, shell escapes) is first turned into Python by IPython's transformer;
+    scopes come from :mod:`symtable`, so local and comprehension variables are not global names.
+    ``None`` means "dynamic": the cell does not parse, uses ``import *`` or reaches names through
+    ``exec``, ``eval``, ``globals()``, ``getattr``...
+    """
+    import symtable
+
+    try:
+        from IPython.core.inputtransformer2 import TransformerManager
+
+        code = TransformerManager().transform_cell(source)
+        tree = ast.parse(code)
+        table = symtable.symtable(code, "<cell>", "exec")
+    except Exception:  # noqa: BLE001 - anything unparsable is dynamic
+        return None
+    loads, assigns = _global_symbols(table)
+    if loads & _DYNAMIC_CALLS:
+        return None
+    imports, item_stores, calls = set(), set(), []
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Import, ast.ImportFrom)):
+            for alias in node.names:
+                if alias.name == "*":
+                    return None
+                imports.add(alias.asname or (alias.name.split(".")[0] if isinstance(node, ast.Import) else alias.name))
+        elif isinstance(node, (ast.Assign, ast.AugAssign, ast.AnnAssign, ast.Delete)):
+            targets = node.targets if isinstance(node, (ast.Assign, ast.Delete)) else [node.target]
+            for target in targets:
+                for sub in ast.walk(target):
+                    if isinstance(sub, (ast.Attribute, ast.Subscript)) and _root_name(sub):
+                        item_stores.add(_root_name(sub))
+                if isinstance(node, ast.AugAssign) and _root_name(target):
+                    item_stores.add(_root_name(target))
+        elif isinstance(node, ast.Call):
+            func = node.func
+            args = {_root_name(a) for a in list(node.args) + [k.value for k in node.keywords]} - {None}
+            has_out = any(k.arg == "out" for k in node.keywords)
+            if isinstance(func, ast.Attribute):
+                calls.append((_root_name(func), func.attr, True, args, has_out))
+            elif isinstance(func, ast.Name):
+                calls.append((func.id, func.id, False, args, has_out))
+            else:
+                calls.append((None, "", False, args, True))
+    return CellNames(loads, assigns, item_stores, imports, calls)
+
+
+def _changed(names: CellNames, modules: set) -> set:
+    """Names whose objects a cell may change in place (its bindings not included)."""
+    changed = set(names.item_stores)
+    for root, attr, is_method, args, has_out in names.calls:
+        if root is None:
+            changed |= args
+        elif is_method and root not in modules:
+            changed |= {root} | args                 # a method may change its object and its arguments
+        elif root in modules or root in _PURE_BUILTINS:
+            if has_out or attr in _MUTATING_FUNCTIONS:
+                changed |= args
+        else:
+            changed |= args                          # a notebook function may change its arguments
+    return changed
+
+
+def prune(cells) -> list[int]:
+    """Indices of the course's code cells that cannot affect any graded cell (they are not run).
+
+    Walking backwards from the end, the names that later student, test and kept cells read or
+    change are "needed". A course cell is kept when it binds or may change a needed name, when it
+    sets module state (``np.random.seed``, ``np.set_printoptions``...), or when its names cannot be
+    known; everything is kept when a student or test cell is dynamic. Module functions are taken to
+    leave their arguments alone (except ``out=`` and a few like ``np.copyto``); methods and the
+    notebook's own functions may change theirs. Derivations, figures and explorers that feed no
+    exercise are skipped, which makes grading faster without changing a score.
+    """
+    parsed = {}
+    modules = set()
+    for index, cell in enumerate(cells):
+        if cell.get("cell_type") == "code" and source_of(cell).strip():
+            parsed[index] = cell_names(source_of(cell))
+            if parsed[index] is not None and not _is_root(cell):
+                modules |= parsed[index].imports
+    needed: set[str] = set()
+    skip = []
+    for index in sorted(parsed, reverse=True):
+        cell, names = cells[index], parsed[index]
+        if _is_root(cell):
+            if names is None:
+                return []
+            needed |= names.loads | _changed(names, modules)
+            continue
+        if names is None:
+            continue
+        changed = _changed(names, modules)
+        stateful = any(root in modules and attr.startswith(_STATE_CALL) for root, attr, *_ in names.calls)
+        if stateful or (names.assigns | changed) & needed:
+            needed |= names.loads | changed
+        else:
+            skip.append(index)
+    return sorted(skip)
+
+
+def _is_root(cell) -> bool:
+    return bool(nbg(cell).get("grade_id")) or GUARD_TAG in cell.get("metadata", {})
 
 
 def _as_extra(cell) -> dict:
@@ -633,8 +798,8 @@ def _classes():
                 except CellTimeoutError:
                     stopped = "the kernel did not respond to an interrupt and was stopped"
                     cell.outputs = list(cell.get("outputs", [])) + [
-                        _error_output("CellTimeoutError", f"no reply within {self.timeout} s; the kernel ignored "
-                                                          "the interrupt and was stopped")]
+                        _error_output("CellTimeoutError", f"no reply within {self._get_timeout(cell)} s; the kernel "
+                                                          "ignored the interrupt and was stopped")]
                     self.events.append(("kernel-killed", index))
                     try:
                         run_sync(self.km.shutdown_kernel)(now=True)
@@ -749,7 +914,7 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
         row.update(status=STATUS_UNREADABLE, score=0.0, exercises=zero_exercises(info), message=str(exc))
         return
     nonce = secrets.token_hex(8)
-    nb_dict, flags, student_code = rebuild(info, student_nb, nonce)
+    nb_dict, flags, student_code = rebuild(info, student_nb, nonce, prune_cells=not settings.run_all_cells)
     for label, code in student_code:
         for finding in G.scan_source(code, info.modules):
             flags.append(f"review {label}: {finding}")
@@ -775,7 +940,8 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
     Execute, _ = _classes()
     ex = Execute(timeout=settings.timeout, startup_timeout=settings.startup_timeout, allow_errors=True,
                  interrupt_on_timeout=True, extra_arguments=["--HistoryManager.hist_file=:memory:"],
-                 kernel_manager_class=kernel_manager_for(box), shutdown_kernel="immediate")
+                 kernel_manager_class=kernel_manager_for(box), shutdown_kernel="immediate",
+                 timeout_func=lambda cell: cell_timeout(cell, settings), skip_cells_with_tag=SKIP_TAG)
     ex.output_limit = settings.output_limit
     ex.kernel_log = str(job / "kernel.log")
     try:
@@ -795,7 +961,7 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
     died = [i for kind, i in events if kind in ("kernel-died", "kernel-killed")]
     labels = {i: _label(c) for i, c in enumerate(nb.cells)}
     for i in sorted(set(timeouts)):
-        flags.append(f"timeout in {labels[i]} (interrupted after {settings.timeout} s)")
+        flags.append(f"timeout in {labels[i]} (interrupted after {cell_timeout(nb.cells[i], settings)} s)")
     for kind, i in events:
         if kind == "kernel-died":
             flags.append(f"kernel died in {labels[i]}; later cells not run (scored 0)")
@@ -815,6 +981,11 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
         flags.append("tampering detected and undone: " + ", ".join(report["changes"]))
 
     nb.cells = [c for c in nb.cells if "guard" not in c.get("metadata", {}).get(GUARD_TAG, {})]
+    for cell in nb.cells:
+        if cell.get("metadata", {}).get(GUARD_TAG, {}).get("skipped"):
+            cell.metadata.tags = [t for t in cell.metadata.get("tags", []) if t != SKIP_TAG]
+            if not cell.metadata.tags:
+                del cell.metadata["tags"]
     count = 0
     for cell in nb.cells:
         if cell.cell_type == "code" and cell.get("execution_count") is not None:
@@ -845,6 +1016,13 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
     if settings.feedback:
         row["feedback"] = str(write_feedback(nb, info, sub, resources, score, out))
     shutil.rmtree(job, ignore_errors=True)
+
+
+def cell_timeout(cell, settings: Settings) -> int:
+    """Student cells, test cells and guard cells get ``timeout``; the course's own cells ``course_timeout``."""
+    if nbg(cell).get("grade_id") or GUARD_TAG in cell.get("metadata", {}):
+        return settings.timeout
+    return max(settings.course_timeout, settings.timeout)
 
 
 def _label(cell) -> str:
@@ -1003,18 +1181,25 @@ def main(argv=None) -> int:
     ap.add_argument("submissions", type=pathlib.Path, help="folder of submissions")
     ap.add_argument("--out", type=pathlib.Path, default=ROOT / "grading", help="output folder (default grading/)")
     ap.add_argument("--workers", type=int, default=None, help="parallel workers (default: number of CPUs)")
-    ap.add_argument("--timeout", type=int, default=30, help="seconds per cell (default 30)")
+    ap.add_argument("--timeout", type=int, default=30, help="seconds per student or test cell (default 30)")
+    ap.add_argument("--course-timeout", type=int, default=180,
+                    help="seconds per cell of the course's own code (imports, worked examples; default 180)")
+    ap.add_argument("--workspace", type=pathlib.Path, default=None,
+                    help="grader's private folder (kept afterwards); default: a temporary folder, removed")
     ap.add_argument("--output-limit", type=int, default=100_000, help="characters of output kept per cell")
     ap.add_argument("--source", type=pathlib.Path, action="append", default=None,
                     help="course source folder, repeatable (default solutions/)")
     ap.add_argument("--no-feedback", action="store_true", help="do not write feedback HTML")
+    ap.add_argument("--run-all-cells", action="store_true",
+                    help="also run the course cells that cannot affect a grade (slower; same scores)")
     ap.add_argument("--quiet", action="store_true", help="no progress display")
     args = ap.parse_args(argv)
     if not args.submissions.is_dir():
         ap.error(f"SUBMISSIONS must be a folder; got {args.submissions}")
-    settings = Settings(timeout=args.timeout, output_limit=args.output_limit, feedback=not args.no_feedback)
+    settings = Settings(timeout=args.timeout, course_timeout=args.course_timeout, output_limit=args.output_limit,
+                        feedback=not args.no_feedback, run_all_cells=args.run_all_cells)
     rows = grade_batch(args.submissions, args.out, workers=args.workers, settings=settings, sources=args.source,
-                       progress=not args.quiet)
+                       workspace=args.workspace, progress=not args.quiet)
     bad = [r for r in rows if r["status"] == STATUS_ERROR]
     return 1 if bad else 0
 

@@ -54,9 +54,9 @@ def write_student_config(folder: pathlib.Path) -> pathlib.Path:
 
 def lab_command(port: int, extra: list[str], root_dir: pathlib.Path = NOTEBOOKS) -> list[str]:
     """The ``jupyter lab`` command line for students."""
-    server_ext = json.dumps({name: False for name in DISABLED_SERVER_EXTENSIONS})
+    server_ext = [f"--ServerApp.jpserver_extensions={name}=False" for name in DISABLED_SERVER_EXTENSIONS]
     return [sys.executable, "-m", "jupyter", "lab", f"--ServerApp.root_dir={root_dir}", f"--port={port}",
-            f"--ServerApp.jpserver_extensions={server_ext}", *extra]
+            *server_ext, *extra]
 
 
 def student_environment(config_folder: pathlib.Path) -> dict:
@@ -81,6 +81,8 @@ def main(argv=None) -> int:
     extra = [a for a in args.extra if a != "--"]
     if args.no_browser:
         extra.append("--no-browser")
+    if hasattr(os, "geteuid") and os.geteuid() == 0 and "--allow-root" not in extra:
+        extra.append("--allow-root")  # containers often run as root
     if not any(args.root.glob("*/*.ipynb")):
         print(f"student_lab: {args.root} has no chapter notebooks yet; run `make notebooks` first.", file=sys.stderr)
     with tempfile.TemporaryDirectory(prefix="course-student-lab-") as tmp:

@@ -177,7 +177,7 @@
   what: Formula (1.3) equals the second derivative of every Bernstein polynomial of degree 6.
   inputs: {n: 6}
   compute: >-
-    all(sympy.simplify((i * (i - 1) - 2 * i * (n - 1) * t + n * (n - 1) * t**2) / (t**2 * (1 - t)**2)
+    all(sympy.cancel((i * (i - 1) - 2 * i * (n - 1) * t + n * (n - 1) * t**2) / (t**2 * (1 - t)**2)
     * bernstein.bernstein(i, n, t) - bernstein.bernstein_derivative(i, n, t, order=2)) == 0 for i in range(n + 1))
   text_value: true
   tolerance: 0

@@ -123,6 +123,65 @@
   implied: true
   erratum: null
 
+# ---------------------------------------------------------------- Bensid §2.7 (propriétés), on the cubic of exemple 2.2
+- id: bensid-2.7.1-endpoints
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§2.7.1"
+  chapter: 02_de_casteljau
+  label: "b^3(0) = b_0, b^3(1) = b_3"
+  what: Interpolation of the end points (0^0 = 1 by convention), for the cubic of exemple 2.2.
+  inputs: {b: [[1, -2], [2, 1], [3, 1], [4, -1]]}
+  compute: "[bezier.bernstein_sum(b, 0), bezier.bernstein_sum(b, 1)]"
+  text_value: [[1, -2], [4, -1]]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: bensid-2.7.3-symmetry
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§2.7.3"
+  chapter: 02_de_casteljau
+  label: "Σ b_i B_{i,n}(t) = Σ b_{n-i} B_{i,n}(1-t)"
+  what: The reversed polygon traversed with 1 - t gives the same curve (cubic of exemple 2.2, identically in t).
+  inputs: {b: [[1, -2], [2, 1], [3, 1], [4, -1]]}
+  compute: >-
+    [sympy.expand(u - v) for u, v in zip(bezier.bernstein_sum(b, t), bezier.bernstein_sum(b[::-1], 1 - t))]
+  text_value: [0, 0]
+  tolerance: 0
+  erratum: null
+- id: bensid-2.7.4-hull
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§2.7.4, théorème 2.2"
+  chapter: 02_de_casteljau
+  label: "CH{b_0, …, b_3} and b^3(k/20) inside it"
+  what: >-
+    The convex hull of the control points of exemple 2.2 (all four are vertices) and the fact that the 21
+    curve points t = 0, 1/20, …, 1 lie in it.
+  inputs: {b: [[1, -2], [2, 1], [3, 1], [4, -1]]}
+  compute: >-
+    [bezier.convex_hull(b), all(bezier.in_convex_hull(bezier.de_casteljau(b, Q(k) / 20), b) for k in range(21))]
+  text_value: [[[1, -2], [4, -1], [3, 1], [2, 1]], true]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: bensid-2.7.5-affine
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§2.7.5"
+  chapter: 02_de_casteljau
+  label: "T(b^3(0.5)) = B[T(b_i)](0.5), T(r) = Ar + v"
+  what: >-
+    Affine invariance for the rotation by a quarter turn A = [[0, -1], [1, 0]] and v = (1, 1): the curve of
+    the mapped points at 0.5 is T(2.5, 0.375) = (5/8, 7/2).
+  inputs: {b: [[1, -2], [2, 1], [3, 1], [4, -1]], A: [[0, -1], [1, 0]], v: [1, 1], s: "0.5"}
+  compute: "bezier.de_casteljau(bezier.affine_map(b, A, v), s)"
+  text_value: ["5/8", "7/2"]
+  tolerance: 0
+  implied: true
+  erratum: null
+
 # ---------------------------------------------------------------- Benítez §3.1 (parábolas)
 - id: benitez-3.1-c2c1
   seed: 001_dedb6891d08d10f6.txt
@@ -609,6 +668,18 @@
   compute: "bezier.cubic_circle_lambda()"
   text_value: "0.55228"
   tolerance: 0.000005
+  erratum: null
+- id: benitez-5.3-quadrant-1
+  seed: 001_dedb6891d08d10f6.txt
+  text: Benítez
+  section: "§5.3, ejemplo (figura 9)"
+  chapter: 02_de_casteljau
+  label: "first quadrant: p_0 = (1, 0), p_1 = (1, λ), p_2 = (λ, 1), p_3 = (0, 1)"
+  what: The control points of the first-quadrant cubic with λ = 4(√2 - 1)/3.
+  inputs: {}
+  compute: "bezier.quarter_circle_cubic(quadrant=1)"
+  text_value: [[1, 0], [1, "4*(sqrt(2)-1)/3"], ["4*(sqrt(2)-1)/3", 1], [0, 1]]
+  tolerance: 0
   erratum: null
 - id: benitez-5.3-quadrant-2
   seed: 001_dedb6891d08d10f6.txt

@@ -220,3 +220,510 @@
   text_value: [6, -36]
   tolerance: 0
   erratum: null
+
+# ---------------------------------------------------------------- Bensid §2.7.2, §2.9 (exemple 2.4)
+- id: bensid-2.7.2-tangents
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§2.7.2, (2.4) and (2.5)"
+  chapter: 04_derivatives_and_continuity
+  label: "[b^3]'(0) = 3(b_1 - b_0), [b^3]'(1) = 3(b_3 - b_2)"
+  what: The end tangents of the cubic of exemple 2.3, from the derivative at t = 0 and t = 1.
+  inputs: {b: [[1, 1], [3, 5], [7, 9], [11, 1]]}
+  compute: "[bezier.derivative(b, 0), bezier.derivative(b, 1)]"
+  text_value: [[6, 12], [12, -24]]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: bensid-2.7.2-tangents-ex2.2
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§2.7.2, (2.4) and (2.5)"
+  chapter: 04_derivatives_and_continuity
+  label: "end tangents of the cubic of exemple 2.2"
+  what: (2.4) and (2.5) for b_0 = (1, -2), b_1 = (2, 1), b_2 = (3, 1), b_3 = (4, -1).
+  inputs: {b: [[1, -2], [2, 1], [3, 1], [4, -1]]}
+  compute: "[bezier.derivative(b, 0), bezier.derivative(b, 1)]"
+  text_value: [[3, 9], [3, -6]]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: bensid-ex2.4-joints
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§2.9, exemple 2.4"
+  chapter: 04_derivatives_and_continuity
+  label: "P(-1) and P(2) from both sides"
+  what: >-
+    The three cubics of exemple 2.4 on [-5, -1], [-1, 2], [2, 5] join end to end ("se joignent bout à
+    bout"): a_3 = b_0 = (4, 0) and b_3 = c_0 = (7, 2). Values: the left and right limits at t = -1 and t = 2.
+  inputs:
+    A: [[0, 0], [2, -1], [3, 1], [4, 0]]
+    B: [[4, 0], [5, -2], [6, 0], [7, 2]]
+    C: [[7, 2], [8, 5], [9, 3], [10, -5]]
+  compute: >-
+    [bezier.evaluate_on_interval(A, -1, -5, -1), bezier.evaluate_on_interval(B, -1, -1, 2),
+    bezier.evaluate_on_interval(B, 2, -1, 2), bezier.evaluate_on_interval(C, 2, 2, 5)]
+  text_value: [[4, 0], [4, 0], [7, 2], [7, 2]]
+  tolerance: 0
+  erratum: null
+- id: bensid-ex2.4-continuity
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§2.9, exemple 2.4"
+  chapter: 04_derivatives_and_continuity
+  label: "continuity order (C, G) at t = -1 and t = 2"
+  what: >-
+    The text only says the pieces form a continuous piecewise curve. By théorème 2.4 with the interval
+    lengths 4, 3, 3: at t = -1 the derivatives are (3/4, -3/4) and (1, -2), at t = 2 they are (1, 2) and
+    (1, 3), so P is C^0 but not C^1 (not even G^1) at both joints.
+  inputs:
+    A: [[0, 0], [2, -1], [3, 1], [4, 0]]
+    B: [[4, 0], [5, -2], [6, 0], [7, 2]]
+    C: [[7, 2], [8, 5], [9, 3], [10, -5]]
+  compute: >-
+    [[j.C, j.G] for j in (bezier.continuity(A, B, (-5, -1), (-1, 2)), bezier.continuity(B, C, (-1, 2), (2, 5)))]
+  text_value: [[0, 0], [0, 0]]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: bensid-ex2.4-derivatives
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§2.9, exemple 2.4"
+  chapter: 04_derivatives_and_continuity
+  label: "P'(t) on both sides of t = -1 and t = 2"
+  what: >-
+    The first derivatives at the joints, n(b_n - b_{n-1})/(length of the left interval) against
+    n(b_1 - b_0)/(length of the right interval).
+  inputs:
+    A: [[0, 0], [2, -1], [3, 1], [4, 0]]
+    B: [[4, 0], [5, -2], [6, 0], [7, 2]]
+    C: [[7, 2], [8, 5], [9, 3], [10, -5]]
+  compute: >-
+    [[j.derivatives_left[1], j.derivatives_right[1]] for j in (bezier.continuity(A, B, (-5, -1), (-1, 2)),
+    bezier.continuity(B, C, (-1, 2), (2, 5)))]
+  text_value: [[["3/4", "-3/4"], [1, -2]], [[1, 2], [1, 3]]]
+  tolerance: 0
+  implied: true
+  erratum: null
+
+# ---------------------------------------------------------------- Notes §2.5 (hodograph), §2.6 (continuity, curvature)
+# The figures of the Notes are missing; the course uses the cubic P = (0, 0), (1, 2), (3, 3), (4, 0).
+- id: notes-2.5-hodograph
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.5 (figure 2.13)"
+  chapter: 04_derivatives_and_continuity
+  label: "D_i = n(P_{i+1} - P_i)"
+  what: The control points of the hodograph of the cubic P = (0, 0), (1, 2), (3, 3), (4, 0).
+  inputs: {P: [[0, 0], [1, 2], [3, 3], [4, 0]]}
+  compute: "bezier.hodograph(P)"
+  text_value: [[3, 6], [6, 3], [3, -9]]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: notes-2.5-tangent-t03
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.5 (figure 2.13)"
+  chapter: 04_derivatives_and_continuity
+  label: "tangent vector at t = .3"
+  what: >-
+    The hodograph evaluated at t = 0.3 is the tangent vector of the curve there; it equals the derivative
+    computed from the curve itself.
+  inputs: {P: [[0, 0], [1, 2], [3, 3], [4, 0]], s: "0.3"}
+  compute: "bezier.de_casteljau(bezier.hodograph(P), s)"
+  text_value: ["213/50", "339/100"]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: notes-2.5-tangent-t03-direct
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.5 (figure 2.13)"
+  chapter: 04_derivatives_and_continuity
+  label: "P'(0.3) by differentiation, and the point P(0.3)"
+  what: The derivative at t = 0.3 by sympy differentiation of the Bernstein form, and the point it is attached to.
+  inputs: {P: [[0, 0], [1, 2], [3, 3], [4, 0]], s: "0.3"}
+  compute: "[[sympy.diff(c, t).subs(t, s) for c in bezier.bernstein_sum(P, t)], bezier.de_casteljau(P, s)]"
+  text_value: [["213/50", "339/100"], ["279/250", "1449/1000"]]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: notes-2.5-cusp
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.5"
+  chapter: 04_derivatives_and_continuity
+  label: "a hodograph through the origin: cusp"
+  what: >-
+    The cubic (0, 0), (1, 1), (0, 1), (1, 0) has the hodograph (3, 3), (-3, 0), (3, -3), which passes
+    through the origin at t = 1/2: the curve has a cusp at P(1/2) = (1/2, 3/4).
+  inputs: {P: [[0, 0], [1, 1], [0, 1], [1, 0]], s: "1/2"}
+  compute: "[bezier.de_casteljau(bezier.hodograph(P), s), bezier.de_casteljau(P, s)]"
+  text_value: [[0, 0], ["1/2", "3/4"]]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: notes-2.6-c2-pair
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.6 (figure 2.14)"
+  chapter: 04_derivatives_and_continuity
+  label: "two cubics that are C^2 at p_3 = q_0"
+  what: >-
+    p = (0, 0), (1, 1), (2, 1), (3, 0) and q = (3, 0), (4, -1), (5, -3), (6, 0): q_1 - q_0 = p_3 - p_2
+    (collinear, equal length: C^1) and q_2 - 2q_1 + q_0 = p_3 - 2p_2 + p_1 (C^2); the third derivatives differ.
+  inputs: {p: [[0, 0], [1, 1], [2, 1], [3, 0]], q: [[3, 0], [4, -1], [5, -3], [6, 0]]}
+  compute: "(lambda c: [c.C, c.G])(bezier.continuity(p, q))"
+  text_value: [2, 2]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: notes-2.6-g1-not-c1
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.6"
+  chapter: 04_derivatives_and_continuity
+  label: "collinear legs of unequal length: G^1, not C^1"
+  what: >-
+    p = (0, 0), (1, 1), (2, 0) and q = (2, 0), (4, -2), (6, 0): the legs p_2 - p_1 and q_1 - q_0 are
+    collinear but q's is twice as long, so the joint is G^1 and only C^0.
+  inputs: {p: [[0, 0], [1, 1], [2, 0]], q: [[2, 0], [4, -2], [6, 0]]}
+  compute: "(lambda c: [c.C, c.G])(bezier.continuity(p, q))"
+  text_value: [0, 1]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: notes-2.6-endpoint-curvature
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.6 (figure 2.15)"
+  chapter: 04_derivatives_and_continuity
+  label: "κ(0) = (n-1)/n · h/a^2"
+  what: >-
+    The endpoint curvature of the cubic (0, 0), (1, 0), (2, 1), (4, 4): a = |P_1 - P_0| = 1 and h = 1
+    (distance of P_2 from the line of the first leg), so κ = (2/3)(1/1^2).
+  inputs: {P: [[0, 0], [1, 0], [2, 1], [4, 4]]}
+  compute: "bezier.endpoint_curvature(P)"
+  text_value: "(3 - 1)/3 * 1/1**2"
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: notes-2.6-endpoint-curvature-check
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.6 (figure 2.15)"
+  chapter: 04_derivatives_and_continuity
+  label: "κ(0) from |x'y'' - y'x''|/(x'^2 + y'^2)^{3/2}"
+  what: The curvature formula at t = 0 gives the same value as the endpoint formula (same cubic).
+  inputs: {P: [[0, 0], [1, 0], [2, 1], [4, 4]]}
+  compute: "bezier.curvature(P, 0)"
+  text_value: "2/3"
+  tolerance: 0
+  implied: true
+  erratum: null
+
+# ---------------------------------------------------------------- Notes §2.13 (integration)
+# The Notes give no coefficients; the course integrates the explicit quadratic p = (1, 3, 2).
+- id: notes-2.13-integral
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.13, equation (2.7)"
+  chapter: 04_derivatives_and_continuity
+  label: "q_0, …, q_3 for p = (1, 3, 2)"
+  what: The Bernstein coefficients of ∫_0^t p, q_0 = 0 and q_i = (p_0 + … + p_{i-1})/(n + 1).
+  inputs: {p: [1, 3, 2]}
+  compute: "bezier.integrate(p)"
+  text_value: [0, "1/3", "4/3", 2]
+  tolerance: 0
+  implied: true
+  erratum: null
+- id: notes-2.13-derivative-check
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.13, equation (2.6)"
+  chapter: 04_derivatives_and_continuity
+  label: "p_i = (n + 1)(q_{i+1} - q_i)"
+  what: The hodograph of q gives back p.
+  inputs: {p: [1, 3, 2]}
+  compute: "bezier.hodograph(bezier.integrate(p))"
+  text_value: [1, 3, 2]
+  tolerance: 0
+  erratum: null
+- id: notes-2.13-area
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.13, equation (2.8)"
+  chapter: 04_derivatives_and_continuity
+  label: "area under y = p(x) on [0, 1]"
+  what: >-
+    The area under the explicit curve is q(1) = q_{n+1}, the average (1 + 3 + 2)/3 of the coefficients;
+    here checked against sympy's integral of the polynomial.
+  inputs: {p: [1, 3, 2]}
+  compute: "sympy.integrate(bezier.bernstein_sum(p, t), (t, 0, 1))"
+  text_value: "(1 + 3 + 2)/3"
+  tolerance: 0
+  erratum: null
+- id: notes-2.13-index-range
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.13, equation (2.7)"
+  chapter: 04_derivatives_and_continuity
+  label: "the indices i for which (2.7) holds"
+  what: >-
+    (2.7) is printed with the range "i = 1, n + 1" (two values); it holds for every i = 1, …, n + 1.
+    Computed for p = (1, 3, 2): the i in 1..n+1 where (2.7) gives the integral's coefficient q_i.
+  text_says: "q_i = Σ_{j=0}^{i-1} p_j / (n + 1), i = 1, n + 1"
+  inputs: {p: [1, 3, 2], n: 2}
+  compute: "[i for i in range(1, n + 2) if sum(p[:i]) / Q(n + 1) == bezier.integrate(p)[i]]"
+  text_value: [1, 3]
+  tolerance: 0
+  erratum:
+    kind: misprint
+    correct: [1, 2, 3]
+    note: the range lost its ellipsis; it is i = 1, …, n + 1 (all coefficients after q_0 = 0).
+    correct_says: "i = 1, …, n + 1"
+    evidence: >-
+      (lambda qs: (lambda sol: [i for i in range(1, n + 2) if sol[qs[i]] == sum(p[:i]) / Q(n + 1)])(
+      sympy.solve([p[k] - (n + 1) * (qs[k + 1] - qs[k]) for k in range(n + 1)] + [qs[0]], qs, dict=True)[0]))(
+      sympy.symbols(f"q0:{n + 2}"))
+    evidence_note: solving the n + 1 equations (2.6) with q_0 = 0 and comparing each q_i with (2.7)
+
+# ---------------------------------------------------------------- Notes §2.14 (forward differencing)
+- id: notes-2.14-linear
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.14"
+  chapter: 04_derivatives_and_continuity
+  label: "Δ_1(t) of f(t) = a_0 + a_1 t"
+  what: The first difference of a linear polynomial with step δ is the constant a_1 δ.
+  inputs: {a: [a0, a1], delta: delta}
+  compute: "sympy.expand(differencing.difference_table([a[0] + a[1] * t, a[0] + a[1] * (t + delta)])[1][0])"
+  text_value: "a1*delta"
+  tolerance: 0
+  erratum: null
+- id: notes-2.14-quadratic-delta1
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.14"
+  chapter: 04_derivatives_and_continuity
+  label: "Δ_1(t) and Δ_2(t) of f(t) = a_0 + a_1 t + a_2 t^2"
+  what: The first difference (a linear polynomial in t) and the constant second difference of a quadratic.
+  inputs: {a: [a0, a1, a2], delta: delta}
+  compute: >-
+    [sympy.expand(row[0]) for row in differencing.difference_table([sum(a[j] * (t + k * delta) ** j for j in range(3))
+    for k in range(3)])[1:3]]
+  text_value: ["a1*delta + a2*delta**2 + 2*a2*t*delta", "2*a2*delta**2"]
+  tolerance: 0
+  erratum: null
+- id: notes-2.14-quadratic-initial
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.14"
+  chapter: 04_derivatives_and_continuity
+  label: "starting values Δ_1, Δ_2 at t_0 = 0 (quadratic)"
+  what: The initial differences of the quadratic algorithm, from f(0), f(δ), f(2δ).
+  inputs: {a: [a0, a1, a2], delta: delta}
+  compute: >-
+    [sympy.expand(row[0]) for row in differencing.difference_table([sum(a[j] * (k * delta) ** j for j in range(3))
+    for k in range(3)])[1:3]]
+  text_value: ["a1*delta + a2*delta**2", "2*a2*delta**2"]
+  tolerance: 0
+  erratum: null
+- id: notes-2.14-cubic-initial
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.14"
+  chapter: 04_derivatives_and_continuity
+  label: "starting values Δ_1, Δ_2, Δ_3 at t_0 = 0 (cubic)"
+  what: The initial differences of the cubic algorithm, from f(0), f(δ), f(2δ), f(3δ).
+  inputs: {a: [a0, a1, a2, a3], delta: delta}
+  compute: >-
+    [sympy.expand(row[0]) for row in differencing.difference_table([sum(a[j] * (k * delta) ** j for j in range(4))
+    for k in range(4)])[1:4]]
+  text_value: ["a1*delta + a2*delta**2 + a3*delta**3", "2*a2*delta**2 + 6*a3*delta**3", "6*a3*delta**3"]
+  tolerance: 0
+  erratum: null
+- id: notes-2.14-quadratic-loop-label
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.14"
+  chapter: 04_derivatives_and_continuity
+  label: "which difference a_1δ + a_2δ^2 + 2a_2 t_{i-1}δ is"
+  what: >-
+    The first quadratic loop computes "Δ_1(t_i) = a_1δ + a_2δ^2 + 2a_2 t_{i-1}δ" and then uses
+    Δ_1(t_{i-1}); the expression is Δ_1 at t_{i-1} = f(t_i) - f(t_{i-1}). Computed with a_0 = 1, a_1 = 2,
+    a_2 = 3, δ = 1/2, t_{i-1} = 1 (any values tell the two apart).
+  text_says: "Δ_1(t_i) = a_1δ + a_2δ^2 + 2a_2 t_{i-1}δ; f(t_i) = f(t_{i-1}) + Δ_1(t_{i-1})"
+  value_type: text
+  inputs: {a: [1, 2, 3], delta: "1/2", tm: 1}
+  compute: >-
+    (lambda f, e: 'Δ_1(t_{i-1})' if e == f(tm + delta) - f(tm) else ('Δ_1(t_i)' if e == f(tm + 2 * delta) - f(tm + delta)
+    else 'neither'))(lambda x: a[0] + a[1] * x + a[2] * x**2, a[1] * delta + a[2] * delta**2 + 2 * a[2] * tm * delta)
+  text_value: "Δ_1(t_i)"
+  tolerance: 0
+  erratum:
+    kind: index
+    correct: "Δ_1(t_{i-1})"
+    note: >-
+      the line should read Δ_1(t_{i-1}) = a_1δ + a_2δ^2 + 2a_2 t_{i-1}δ (it is the Δ_1(t) formula at
+      t = t_{i-1}, the value the next line adds); the loop itself computes the right values.
+    correct_says: "Δ_1(t_{i-1}) = a_1δ + a_2δ^2 + 2a_2 t_{i-1}δ"
+    evidence: >-
+      (lambda e: 'Δ_1(t_{i-1})' if e == differencing.difference_table([a[0] + a[1] * x + a[2] * x**2 for x in
+      (tm, tm + delta, tm + 2 * delta)])[1][0] else 'Δ_1(t_i)')(a[1] * delta + a[2] * delta**2 + 2 * a[2] * tm * delta)
+    evidence_note: the first entry of the difference table started at t_{i-1} (course_lib.differencing)
+- id: notes-2.14-extrapolated
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.14"
+  chapter: 04_derivatives_and_continuity
+  label: "f(t_{i+5}), f(t_{i+6}), f(t_{i+7})"
+  what: >-
+    The degree-4 polynomial with f(t_i), …, f(t_{i+4}) = 1, 3, 2, 5, 4 continued three steps by the rule
+    R_right = R + R_down (four additions per value).
+  inputs: {values: [1, 3, 2, 5, 4]}
+  compute: "differencing.extend(values, 3)"
+  text_value: [-24, -117, -328]
+  tolerance: 0
+  erratum: null
+- id: notes-2.14-table
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.14"
+  chapter: 04_derivatives_and_continuity
+  label: "the whole difference table"
+  what: >-
+    Every row of the printed table: f (8 values), Δ_1 (7), Δ_2 (6), Δ_3 (5), Δ_4 (5) and Δ_5 (8 zeros).
+    The table prints one more Δ_4 than f(t_{i+7}) needs; Δ_4 is constant, so the course extends the
+    table one more step and keeps the printed number of entries of each row.
+  inputs: {values: [1, 3, 2, 5, 4], lengths: [8, 7, 6, 5, 5, 8]}
+  compute: "[list(row)[:m] for row, m in zip(differencing.extended_table(values, 4), lengths)]"
+  text_value:
+    - [1, 3, 2, 5, 4, -24, -117, -328]
+    - [2, -1, 3, -1, -28, -93, -211]
+    - [-3, 4, -4, -27, -65, -118]
+    - [7, -8, -23, -38, -53]
+    - [-15, -15, -15, -15, -15]
+    - [0, 0, 0, 0, 0, 0, 0, 0]
+  tolerance: 0
+  erratum: null
+- id: notes-2.14-fill-in
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.14"
+  chapter: 04_derivatives_and_continuity
+  label: "Δ_4(t_{i+1}), Δ_3(t_{i+2}), Δ_2(t_{i+3}), Δ_1(t_{i+4}), f(t_{i+5})"
+  what: The five values filled in, bottom to top, to get f(t_{i+5}) from the initial table.
+  inputs: {values: [1, 3, 2, 5, 4]}
+  compute: "(lambda T: [T[4][1], T[3][2], T[2][3], T[1][4], T[0][5]])(differencing.extended_table(values, 1))"
+  text_value: [-15, -23, -27, -28, -24]
+  tolerance: 0
+  erratum: null
+- id: notes-2.14-interpolation-check
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.14"
+  chapter: 04_derivatives_and_continuity
+  label: "the same three values from the interpolating quartic"
+  what: >-
+    An independent check: the quartic through (0, 1), (1, 3), (2, 2), (3, 5), (4, 4) (equal steps, so
+    t_{i+k} can be taken as k) evaluated at 5, 6, 7.
+  inputs: {values: [1, 3, 2, 5, 4]}
+  compute: "[sympy.interpolate(list(enumerate(values)), t).subs(t, k) for k in (5, 6, 7)]"
+  text_value: [-24, -117, -328]
+  tolerance: 0
+  erratum: null
+- id: notes-2.14-cubic-run
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.14"
+  chapter: 04_derivatives_and_continuity
+  label: "forward differencing = direct evaluation, cubic, δ = 1/10"
+  what: >-
+    The cubic algorithm (three additions per step) for f(t) = 1 + 2t - t^2 + 3t^3 at t = 0, 0.1, …, 1
+    gives exactly the values of direct evaluation.
+  inputs: {a: [1, 2, -1, 3], delta: "1/10"}
+  compute: >-
+    list(differencing.forward_evaluate(a, 0, delta, 10)) == [sum(c * (k * delta) ** j for j, c in enumerate(a)) for k in range(11)]
+  text_value: true
+  tolerance: 0
+  implied: true
+  erratum: null
+
+# ---------------------------------------------------------------- Notes §2.15 (a repetition of §2.14)
+- id: notes-2.15-extrapolated
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.15"
+  chapter: 04_derivatives_and_continuity
+  label: "f(t_{i+5}), f(t_{i+6}), f(t_{i+7}) (repeated section)"
+  what: Section 2.15 repeats §2.14 word for word; the same three values.
+  inputs: {values: [1, 3, 2, 5, 4]}
+  compute: "differencing.extend(values, 3)"
+  text_value: [-24, -117, -328]
+  tolerance: 0
+  erratum: null
+- id: notes-2.15-table
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.15"
+  chapter: 04_derivatives_and_continuity
+  label: "the whole difference table (repeated section)"
+  what: The table of §2.15, identical to the one of §2.14 (rows kept at their printed lengths).
+  inputs: {values: [1, 3, 2, 5, 4], lengths: [8, 7, 6, 5, 5, 8]}
+  compute: "[list(row)[:m] for row, m in zip(differencing.extended_table(values, 4), lengths)]"
+  text_value:
+    - [1, 3, 2, 5, 4, -24, -117, -328]
+    - [2, -1, 3, -1, -28, -93, -211]
+    - [-3, 4, -4, -27, -65, -118]
+    - [7, -8, -23, -38, -53]
+    - [-15, -15, -15, -15, -15]
+    - [0, 0, 0, 0, 0, 0, 0, 0]
+  tolerance: 0
+  erratum: null
+- id: notes-2.15-cubic-initial
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.15"
+  chapter: 04_derivatives_and_continuity
+  label: "starting values Δ_1, Δ_2, Δ_3 at t_0 = 0 (cubic, repeated section)"
+  what: The initial differences of the cubic algorithm as §2.15 prints them (plain-text δ2, δ3 for δ^2, δ^3).
+  inputs: {a: [a0, a1, a2, a3], delta: delta}
+  compute: >-
+    [sympy.expand(row[0]) for row in differencing.difference_table([sum(a[j] * (k * delta) ** j for j in range(4))
+    for k in range(4)])[1:4]]
+  text_value: ["a1*delta + a2*delta**2 + a3*delta**3", "2*a2*delta**2 + 6*a3*delta**3", "6*a3*delta**3"]
+  tolerance: 0
+  erratum: null
+- id: notes-2.15-quadratic-loop-label
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.15"
+  chapter: 04_derivatives_and_continuity
+  label: "which difference a_1δ + a_2δ^2 + 2a_2 t_{i-1}δ is"
+  what: >-
+    The repeated section prints the same loop: the first quadratic loop computes "Δ_1(t_i) = a_1δ + a_2δ^2 + 2a_2 t_{i-1}δ" and then uses
+    Δ_1(t_{i-1}); the expression is Δ_1 at t_{i-1} = f(t_i) - f(t_{i-1}). Computed with a_0 = 1, a_1 = 2,
+    a_2 = 3, δ = 1/2, t_{i-1} = 1 (any values tell the two apart).
+  text_says: "Δ_1(t_i) = a_1δ + a_2δ^2 + 2a_2 t_{i-1}δ; f(t_i) = f(t_{i-1}) + Δ_1(t_{i-1})"
+  value_type: text
+  inputs: {a: [1, 2, 3], delta: "1/2", tm: 1}
+  compute: >-
+    (lambda f, e: 'Δ_1(t_{i-1})' if e == f(tm + delta) - f(tm) else ('Δ_1(t_i)' if e == f(tm + 2 * delta) - f(tm + delta)
+    else 'neither'))(lambda x: a[0] + a[1] * x + a[2] * x**2, a[1] * delta + a[2] * delta**2 + 2 * a[2] * tm * delta)
+  text_value: "Δ_1(t_i)"
+  tolerance: 0
+  erratum:
+    kind: index
+    correct: "Δ_1(t_{i-1})"
+    note: >-
+      the line should read Δ_1(t_{i-1}) = a_1δ + a_2δ^2 + 2a_2 t_{i-1}δ (it is the Δ_1(t) formula at
+      t = t_{i-1}, the value the next line adds); the loop itself computes the right values.
+    correct_says: "Δ_1(t_{i-1}) = a_1δ + a_2δ^2 + 2a_2 t_{i-1}δ"
+    evidence: >-
+      (lambda e: 'Δ_1(t_{i-1})' if e == differencing.difference_table([a[0] + a[1] * x + a[2] * x**2 for x in
+      (tm, tm + delta, tm + 2 * delta)])[1][0] else 'Δ_1(t_i)')(a[1] * delta + a[2] * delta**2 + 2 * a[2] * tm * delta)
+    evidence_note: the first entry of the difference table started at t_{i-1} (course_lib.differencing)

@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""Kernel-side time of one explorer frame: ``update(t=...)`` then ``fig.canvas.draw()``.
+
+For the de Casteljau and the de Boor explorers, with 4 to 10 control points (exact and float input) and
+200 curve samples, the script sweeps t over its range, one frame per value, and reports per case:
+
+* ``frame``: median (and 90th percentile) of update + draw, the time the kernel needs per frame;
+* ``update``: the course_lib computation, the readout and the in-place artist changes;
+* ``draw``: ``fig.canvas.draw()`` of the ipympl canvas, i.e. the Agg rendering plus the image sent to
+  the browser (the diff against the previous frame, PNG-encoded);
+* ``render``: the Agg rendering alone (measured in a second pass), so ``draw - render`` is the image.
+
+The canvas is set up as with a connected JupyterLab (``syncing_data_url = False``: ipympl stops
+re-encoding a full data URL once a front end has said it is there). Target: median frame <= 20 ms.
+The machine's load is printed, since other processes change the figures.
+
+    .venv/bin/python benchmarks/widget_frames.py
+    .venv/bin/python benchmarks/widget_frames.py --frames 100
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import random
+import statistics
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+from course_lib import bspline
+from course_lib import widgets as W
+
+TARGET_MS = 20.0
+
+
+def _points(n, exact, seed):
+    rng = random.Random(seed)
+    pts = [[2 * i + rng.randint(-1, 1), rng.randint(-4, 4)] for i in range(n)]
+    return pts if exact else [[float(x), float(y)] for x, y in pts]
+
+
+def cases():
+    yield "de Casteljau, Bensid ex. 2.2 (exact)", lambda: W.casteljau_explorer(), (0.0, 1.0)
+    for n in (6, 10):
+        for exact in (True, False):
+            kind = "exact" if exact else "float"
+            yield f"de Casteljau, {n} points ({kind})", (lambda n=n, exact=exact: W.casteljau_explorer(_points(n, exact, n))), (0.0, 1.0)
+    yield "de Boor, Bensid ex. 6.2 cubic (exact)", lambda: W.deboor_explorer(), None
+    for n in (6, 10):
+        for exact in (True, False):
+            kind = "exact" if exact else "float"
+            yield (f"de Boor, {n} points, degree 3 ({kind})",
+                   (lambda n=n, exact=exact: W.deboor_explorer(_points(n, exact, 100 + n), bspline.clamped_knots(n, 3), 3)), None)
+
+
+def measure(make, t_range, frames):
+    e = make()
+    e.canvas.syncing_data_url = False
+    e.canvas.draw()
+    if t_range is None:
+        a, b = (float(v) for v in bspline.domain(e.knots, e.degree))
+    else:
+        a, b = t_range
+    ts = np.linspace(a, b, frames + 1)[1:]
+    frame, update, draw = [], [], []
+    for t in ts:
+        t0 = time.perf_counter()
+        e.update(t=round(float(t), 3))
+        t1 = time.perf_counter()
+        e.fig.canvas.draw()
+        t2 = time.perf_counter()
+        update.append(t1 - t0)
+        draw.append(t2 - t1)
+        frame.append(t2 - t0)
+    render = []
+    for t in ts[::-1]:
+        e.update(t=round(float(t), 3))
+        t0 = time.perf_counter()
+        FigureCanvasAgg.draw(e.canvas)
+        render.append(time.perf_counter() - t0)
+    n = len(e.points)
+    e.close()
+    ms = lambda xs: 1000 * statistics.median(xs)
+    p90 = 1000 * sorted(frame)[int(0.9 * (len(frame) - 1))]
+    return n, ms(frame), p90, ms(update), ms(draw), ms(render)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--frames", type=int, default=60, help="frames per case (default 60)")
+    args = ap.parse_args(argv)
+    load = os.getloadavg() if hasattr(os, "getloadavg") else (float("nan"),) * 3
+    print(f"explorer frame times, {args.frames} frames per case, {os.cpu_count()} CPUs, load average "
+          f"{load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f}; figure {W.Explorer.figsize[0]}x{W.Explorer.figsize[1]} in at 100 dpi, "
+          f"{W.CURVE_SAMPLES} curve samples")
+    head = f"{'case':44s} {'n+1':>4s} {'frame':>7s} {'p90':>7s} {'update':>7s} {'draw':>7s} {'render':>7s}  (ms)"
+    print(head)
+    print("-" * len(head))
+    worst = 0.0
+    for name, make, t_range in cases():
+        n, frame, p90, update, draw, render = measure(make, t_range, args.frames)
+        worst = max(worst, frame)
+        flag = "" if frame <= TARGET_MS else "  > target"
+        print(f"{name:44s} {n:4d} {frame:7.1f} {p90:7.1f} {update:7.1f} {draw:7.1f} {render:7.1f}{flag}")
+    print(f"target: median frame <= {TARGET_MS:.0f} ms; worst median here {worst:.1f} ms "
+          f"({'met' if worst <= TARGET_MS else 'not met'})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

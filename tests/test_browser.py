@@ -1,0 +1,381 @@
+"""The explorers in a real browser: JupyterLab driven through Chromium with Playwright.
+
+The test starts JupyterLab on a free localhost port (random token, isolated configuration, root directory
+a temporary copy of the notebooks), opens ``tests/data/explorers_demo.ipynb`` and every chapter notebook
+``solutions/NN_*/NN_*.ipynb`` that uses ``course_lib.widgets``, runs all cells and checks:
+
+* no cell has error or stderr output, and the browser console has no error (except the benign messages
+  listed in ``browser_support.BENIGN_CONSOLE``);
+* every explorer's ipympl canvas is in the page (one per explorer the kernel made) and is not blank;
+* for each of the nine explorers of the demo: a slider moved with the keyboard, the play button, and a
+  control point (or knot) dragged with the mouse each change the figure's pixels and the explorer's state
+  (its readout text; for the drag, the kernel's coordinates of exactly the dragged point).
+
+While playing and while dragging it counts the images ipympl draws on the canvas and prints frames per
+second (a measurement, asserted only to be > 0). Screenshots go to ``artifacts/browser/``.
+
+Chromium missing: skipped with the command that installs it; under CI (``CI=true``) that is a failure.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import time
+
+import pytest
+
+import browser_support as B
+
+pytestmark = pytest.mark.browser
+
+KINDS = ["casteljau", "subdivision", "elevation", "derivative", "weights", "basis", "deboor", "insertion", "nurbs"]
+VIEWPORT = {"width": 1500, "height": 1100}
+FRAME_RATES: dict = {}
+
+
+# ----------------------------------------------------------------------------------------------
+# fixtures
+# ----------------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def chromium():
+    path = B.find_chromium() or B.try_install_chromium()
+    problem = None
+    if path is None:
+        problem = f"Chromium is not installed (looked for {', '.join(B.CHROMIUM_CANDIDATES)}); install it with: {B.INSTALL_HINT}"
+    else:
+        try:
+            import playwright.sync_api  # noqa: F401
+        except ImportError:
+            problem = "the Python package playwright is missing; install the test extras: pip install -e '.[test]'"
+    if problem:
+        if B.in_ci():
+            pytest.fail(f"{problem}. Under CI (CI=true) a missing browser is an error, not a skip.")
+        pytest.skip(problem)
+    return path
+
+
+@pytest.fixture(scope="module")
+def lab(chromium, tmp_path_factory):
+    root = tmp_path_factory.mktemp("lab-root")
+    work = tmp_path_factory.mktemp("lab-work")
+    paths = B.copy_notebooks(root, B.chapter_notebooks())
+    server = B.JupyterLab(root, work)
+    server.start()
+    server.paths = paths
+    yield server
+    server.stop()
+
+
+@pytest.fixture(scope="module")
+def browser(chromium):
+    from playwright.sync_api import sync_playwright
+
+    pw = sync_playwright().start()
+    try:
+        b = pw.chromium.launch(executable_path=chromium, args=B.CHROMIUM_ARGS, timeout=120_000)
+    except Exception:
+        pw.stop()
+        raise
+    yield b
+    try:
+        b.close()
+    finally:
+        pw.stop()
+
+
+@pytest.fixture(scope="module", autouse=True)
+def frame_report(request):
+    yield
+    if not FRAME_RATES:
+        return
+    B.ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    (B.ARTIFACTS / "frame_rates.json").write_text(json.dumps(FRAME_RATES, indent=1))
+    lines = ["", "browser frame rates (canvas images per second, Chromium + JupyterLab on this machine):"]
+    lines.append(f"  {'explorer':12s} {'play':>8s} {'drag':>8s}")
+    for kind in KINDS:
+        if kind in FRAME_RATES:
+            r = FRAME_RATES[kind]
+            lines.append(f"  {kind:12s} {r.get('play', float('nan')):8.1f} {r.get('drag', float('nan')):8.1f}")
+    plays = [r["play"] for r in FRAME_RATES.values() if "play" in r]
+    drags = [r["drag"] for r in FRAME_RATES.values() if "drag" in r]
+    if plays and drags:
+        lines.append(f"  {'median':12s} {sorted(plays)[len(plays) // 2]:8.1f} {sorted(drags)[len(drags) // 2]:8.1f}")
+    reporter = request.config.pluginmanager.get_plugin("terminalreporter")
+    for line in lines:
+        if reporter is not None:
+            reporter.write_line(line)
+        else:  # pragma: no cover
+            print(line)
+
+
+CONSOLE: list = []
+
+
+@pytest.fixture(scope="module")
+def page(browser, lab):
+    """One browser page for the whole module: JupyterLab is loaded once, notebooks open in turn."""
+    context = browser.new_context(viewport=VIEWPORT, device_scale_factor=1)
+    context.add_init_script(B.FRAME_COUNTER)
+    pg = context.new_page()
+    pg.set_default_timeout(90_000)
+
+    def on_console(msg):
+        if msg.type == "error":
+            CONSOLE.append(("console", msg.text, (msg.location or {}).get("url", "")))
+
+    pg.on("console", on_console)
+    pg.on("pageerror", lambda err: CONSOLE.append(("pageerror", str(err), "")))
+    yield pg
+    try:
+        context.close()
+    except Exception:  # pragma: no cover - the browser may already be gone
+        pass
+
+
+class NotebookSession:
+    """One notebook open in the page (the previous one is closed and its kernel shut down), all cells run."""
+
+    def __init__(self, page, lab, rel_path):
+        self.page = page
+        self.lab = lab
+        self.rel_path = rel_path
+        self.name = rel_path.split("/")[-1].removesuffix(".ipynb")
+        lab.start_kernel_for(rel_path)
+        B.open_notebook(page, lab, rel_path)
+        self.page.evaluate(B.RUN_ALL)
+        self.state = B.wait_until_idle(self.page)
+        self.problems = self.page.evaluate(B.OUTPUT_PROBLEMS)
+        self.unexecuted = [i for i, p in enumerate(self.state["prompts"]) if not re.fullmatch(r"\[\d+\]:", p)]
+        self.explorers = []
+        if not self.problems and not self.unexecuted:
+            self.explorers = B.wait_for(self._all_rendered, 120, interval=0.5,
+                                        message="every explorer's canvas to be drawn")
+
+    def check_executed(self):
+        assert self.problems == [], f"error or stderr output in {self.rel_path}:\n" + "\n---\n".join(self.problems)
+        assert self.unexecuted == [], f"{self.rel_path}: code cells {self.unexecuted} were not executed"
+
+    def _all_rendered(self):
+        explorers = self.describe()
+        for e in explorers:
+            canvas = self.canvas(e)
+            if canvas.count() == 0 or B.frames(canvas) < 1:
+                return None
+        return explorers
+
+    def describe(self):
+        return B.kernel_json(self.page, B.DESCRIBE_CODE)
+
+    def root(self, explorer):
+        return self.page.locator(f".{explorer['css_class']}")
+
+    def canvas(self, explorer):
+        return self.root(explorer).locator(".jupyter-matplotlib-canvas-div canvas").first
+
+    def readout(self, explorer):
+        return self.root(explorer).locator(".explorer-readout").first
+
+    def shot(self, explorer, step):
+        B.ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        self.canvas(explorer).screenshot(path=str(B.ARTIFACTS / f"{self.name}-{explorer['kind']}-{step}.png"))
+
+    def screenshot(self):
+        self.page.screenshot(path=str(_artifact(f"{self.name}-page.png")), full_page=True)
+
+
+@pytest.fixture(scope="module")
+def demo(page, lab):
+    session = NotebookSession(page, lab, lab.paths["demo"])
+    session.screenshot()
+    return session
+
+
+def _artifact(name):
+    B.ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    return B.ARTIFACTS / name
+
+
+# ----------------------------------------------------------------------------------------------
+# checks
+# ----------------------------------------------------------------------------------------------
+
+
+def _check_rendered(session):
+    explorers = session.explorers
+    canvases = session.page.locator(".course-explorer .jupyter-matplotlib-canvas-div")
+    assert canvases.count() == len(explorers), (
+        f"{session.rel_path}: {canvases.count()} ipympl canvases in the page for {len(explorers)} explorers"
+    )
+    for e in explorers:
+        canvas = session.canvas(e)
+        canvas.scroll_into_view_if_needed()
+        box = canvas.bounding_box()
+        assert box and box["width"] > 200 and box["height"] > 150, f"{e['kind']}: canvas too small or hidden: {box}"
+        img = B.image_of(canvas)
+        colours = B.distinct_colours(img)
+        assert colours > 20, f"{e['kind']}: the canvas looks blank ({colours} colours)"
+        session.shot(e, "0-initial")
+
+
+def _wait_change(session, explorer, before_text, before_img, what, timeout=30):
+    """Wait until the readout differs from ``before_text``, the canvas has settled, and return the new state."""
+    readout, canvas = session.readout(explorer), session.canvas(explorer)
+    B.wait_for(lambda: readout.inner_text() != before_text, timeout, message=f"{explorer['kind']}: readout change after {what}")
+    B.settle(canvas)
+    text, img = readout.inner_text(), B.image_of(canvas)
+    changed = B.changed_pixels(before_img, img)
+    assert changed > 30, f"{explorer['kind']}: {what} changed the readout but only {changed} pixels of the figure"
+    return text, img
+
+
+def _slider_handle(session, explorer):
+    handle = session.root(explorer).locator(".explorer-main-slider .noUi-handle").first
+    assert handle.count() == 1, f"{explorer['kind']}: no main slider handle"
+    handle.scroll_into_view_if_needed()
+    return handle
+
+
+def _press_slider(session, explorer, presses=6):
+    """Move the main slider with the keyboard (arrow keys on the focused handle)."""
+    handle = _slider_handle(session, explorer)
+    handle.focus()
+    for _ in range(presses):
+        session.page.keyboard.press("ArrowRight")
+        time.sleep(0.05)
+
+
+def _drag_slider(session, explorer, dx=40):
+    """Move the main slider with the mouse (used when the keyboard did not move it)."""
+    box = _slider_handle(session, explorer).bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    mouse = session.page.mouse
+    mouse.move(x, y)
+    mouse.down()
+    for k in range(1, 9):
+        mouse.move(x + dx * k / 8, y)
+        time.sleep(0.03)
+    mouse.up()
+
+
+def _play(session, explorer, seconds=2.0):
+    root, canvas = session.root(explorer), session.canvas(explorer)
+    buttons = root.locator(".explorer-play button")
+    assert buttons.count() >= 2, f"{explorer['kind']}: play widget without play/pause buttons"
+    f0 = B.frames(canvas)
+    buttons.nth(0).click()
+    t0 = time.monotonic()
+    time.sleep(seconds)
+    f1, dt = B.frames(canvas), time.monotonic() - t0
+    buttons.nth(1).click()  # pause
+    return (f1 - f0) / dt
+
+
+def _drag(session, explorer, steps=24, pause=0.04):
+    canvas = session.canvas(explorer)
+    canvas.scroll_into_view_if_needed()
+    handles = [h for h in session.describe() if h["uid"] == explorer["uid"]][0]["handles"]
+    assert handles, f"{explorer['kind']}: nothing to drag"
+    if explorer["kind"] == "basis":
+        # an interior knot with room on its right
+        inner = [h for h in handles if 0 < h["index"] < len(handles) - 1]
+        h = inner[len(inner) // 2]
+        dx, dy = 28.0, 0.0
+    else:
+        h = handles[1] if len(handles) > 2 else handles[-1]
+        dx, dy = 26.0, -22.0
+    box = canvas.bounding_box()
+    x0, y0 = box["x"] + h["x"], box["y"] + h["y"]
+    mouse = session.page.mouse
+    mouse.move(x0, y0)
+    f0 = B.frames(canvas)
+    mouse.down()
+    t0 = time.monotonic()
+    for k in range(1, steps + 1):
+        mouse.move(x0 + dx * k / steps, y0 + dy * k / steps)
+        time.sleep(pause)
+    mouse.up()
+    dt = time.monotonic() - t0
+    return h, (B.frames(canvas) - f0) / dt
+
+
+def _check_drag_moved(session, explorer, handle):
+    after = [h for h in session.describe() if h["uid"] == explorer["uid"]][0]["handles"]
+    before = {(h["name"], h["index"]): h["data"] for h in explorer["handles"]}
+    moved = [(h["name"], h["index"]) for h in after
+             if (h["name"], h["index"]) in before and not all(math.isclose(a, b, abs_tol=1e-9)
+                                                              for a, b in zip(h["data"], before[(h["name"], h["index"])]))]
+    assert moved == [(handle["name"], handle["index"])], (
+        f"{explorer['kind']}: dragging {handle['name']}[{handle['index']}] moved {moved} in the kernel"
+    )
+
+
+# ----------------------------------------------------------------------------------------------
+# tests
+# ----------------------------------------------------------------------------------------------
+
+
+def test_demo_notebook_runs_without_errors(demo):
+    demo.check_executed()
+
+
+def test_demo_renders_every_explorer(demo):
+    assert sorted(e["kind"] for e in demo.explorers) == sorted(KINDS)
+    _check_rendered(demo)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_explorer_reacts_to_slider_play_and_drag(demo, kind):
+    explorer = [e for e in demo.explorers if e["kind"] == kind][0]
+    canvas, readout = demo.canvas(explorer), demo.readout(explorer)
+    canvas.scroll_into_view_if_needed()
+    B.settle(canvas)
+    text0, img0 = readout.inner_text(), B.image_of(canvas)
+
+    _press_slider(demo, explorer)
+    try:
+        text1, img1 = _wait_change(demo, explorer, text0, img0, "the slider keys", timeout=15)
+    except AssertionError:
+        _drag_slider(demo, explorer)
+        text1, img1 = _wait_change(demo, explorer, text0, img0, "dragging the slider")
+    demo.shot(explorer, "1-slider")
+
+    fps_play = _play(demo, explorer)
+    text2, img2 = _wait_change(demo, explorer, text1, img1, "play")
+    demo.shot(explorer, "2-play")
+
+    explorer = [e for e in demo.describe() if e["uid"] == explorer["uid"]][0]
+    handle, fps_drag = _drag(demo, explorer)
+    _wait_change(demo, explorer, text2, img2, f"dragging {handle['name']}[{handle['index']}]")
+    _check_drag_moved(demo, explorer, handle)
+    demo.shot(explorer, "3-drag")
+
+    FRAME_RATES[kind] = {"play": round(fps_play, 2), "drag": round(fps_drag, 2)}
+    assert fps_play > 0, f"{kind}: no frame drawn while playing"
+    assert fps_drag > 0, f"{kind}: no frame drawn while dragging"
+
+
+CHAPTERS = B.chapter_notebooks()
+
+
+@pytest.mark.parametrize(
+    "chapter",
+    [pytest.param(p, id=p.stem) for p in CHAPTERS]
+    or [pytest.param(None, id="none", marks=pytest.mark.skip(reason="no chapter notebook uses course_lib.widgets yet"))],
+)
+def test_chapter_notebook_explorers(page, lab, chapter):
+    session = NotebookSession(page, lab, lab.paths[chapter.stem])
+    session.screenshot()
+    session.check_executed()
+    assert session.explorers, f"{chapter} uses course_lib.widgets but shows no explorer"
+    _check_rendered(session)
+
+
+def test_browser_console_has_no_errors(page, lab):
+    """Runs last: every console error seen during the whole module, except the listed benign ones."""
+    log = lab.log()
+    errors = [(k, t, u) for k, t, u in CONSOLE if not B.is_benign(t, u, log)]
+    assert errors == [], "errors in the browser console:\n" + "\n".join(f"{k}: {t} ({u})" for k, t, u in errors)

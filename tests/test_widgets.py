@@ -1,0 +1,495 @@
+"""course_lib.widgets on the kernel side (no browser): building, controls, in-place redraw, dragging,
+reset, exact readouts, validation messages, and a headless run of the demo notebook."""
+
+from __future__ import annotations
+
+import pathlib
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np
+import pytest
+import sympy
+from matplotlib.backend_bases import MouseEvent
+
+from course_lib import Q, bezier, bspline, fmt, nurbs, rational
+from course_lib import widgets as W
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+MAKERS = {
+    "casteljau": W.casteljau_explorer,
+    "subdivision": W.subdivision_explorer,
+    "elevation": W.elevation_explorer,
+    "derivative": W.derivative_explorer,
+    "weights": W.weights_explorer,
+    "basis": W.basis_explorer,
+    "deboor": W.deboor_explorer,
+    "insertion": W.knot_insertion_explorer,
+    "nurbs": W.nurbs_explorer,
+}
+# the main slider of each explorer and a new value for it
+MAIN = {
+    "casteljau": ("t", 0.25),
+    "subdivision": ("tau", 0.3),
+    "elevation": ("times", 3),
+    "derivative": ("t", 0.7),
+    "basis": ("t", 8.0),
+    "deboor": ("t", 2.9),
+    "insertion": ("value", 2.9),
+    "nurbs": ("t", 0.6),
+    "weights": ("weights", 2.5),
+}
+
+
+@pytest.fixture(autouse=True)
+def _close_explorers():
+    yield
+    for e in W.live_explorers():
+        e.close()
+
+
+def _walk(widget):
+    yield widget
+    for child in getattr(widget, "children", ()):
+        yield from _walk(child)
+
+
+def _artist_data(a):
+    for getter in ("get_xydata", "get_offsets", "get_segments", "get_xy", "get_x"):
+        if hasattr(a, getter):
+            value = getattr(a, getter)()
+            if getter == "get_segments":
+                return [np.asarray(v).copy() for v in value]
+            return np.asarray(value).copy()
+    if hasattr(a, "xy"):
+        return np.asarray(a.xy).copy()
+    raise AssertionError(f"no data getter for {a}")
+
+
+def _same_data(a, b):
+    if isinstance(a, list) or isinstance(b, list):
+        return isinstance(a, list) and isinstance(b, list) and len(a) == len(b) and all(
+            x.shape == y.shape and np.allclose(x, y, equal_nan=True) for x, y in zip(a, b))
+    return a.shape == b.shape and np.allclose(a, b, equal_nan=True)
+
+
+def _snapshot(e):
+    return {k: _artist_data(a) for k, a in e.artists.items()}
+
+
+def _structure(e):
+    return [(ax, list(ax.get_children())) for ax in e.fig.axes]
+
+
+def _mouse(e, kind, x, y):
+    event = MouseEvent(kind, e.canvas, x, y, button=1)
+    e.canvas.callbacks.process(kind, event)
+
+
+def _drag(e, name, index, dx, dy):
+    """Press on a handle, move by (dx, dy) display pixels, release; return the target in data coordinates."""
+    e.canvas.draw()
+    (ax, pts, _), = [(a, p, h) for n, a, p, h in e._handles() if n == name]
+    x, y = ax.transData.transform(np.asarray(pts, dtype=float)[index])
+    target = ax.transData.inverted().transform((x + dx, y + dy))
+    _mouse(e, "button_press_event", x, y)
+    _mouse(e, "motion_notify_event", x + dx / 2, y + dy / 2)
+    _mouse(e, "motion_notify_event", x + dx, y + dy)
+    _mouse(e, "button_release_event", x + dx, y + dy)
+    return target
+
+
+def _same_value(a, b):
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return np.asarray(a).shape == np.asarray(b).shape and bool(np.all(np.asarray(a) == np.asarray(b)))
+    return a == b
+
+
+def _state_equal(a, b):
+    assert set(a) == set(b)
+    for k in a:
+        if isinstance(a[k], np.ndarray) or isinstance(b[k], np.ndarray):
+            assert np.asarray(a[k]).shape == np.asarray(b[k]).shape and np.all(np.asarray(a[k]) == np.asarray(b[k])), k
+        else:
+            assert a[k] == b[k], k
+
+
+# ----------------------------------------------------------------------------------------------
+# every explorer
+# ----------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("kind", list(MAKERS))
+def test_explorer_builds_and_displays(kind):
+    e = MAKERS[kind]()
+    from ipympl.backend_nbagg import Canvas
+
+    assert isinstance(e.canvas, Canvas) and e.canvas.figure is e.fig
+    assert e.canvas in list(_walk(e.widget)), "the canvas must be part of the widget"
+    assert "course-explorer" in e.widget._dom_classes and f"course-explorer-{e.kind}" in e.widget._dom_classes
+    bundle = e._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+    assert e.reset_button in list(_walk(e.widget))
+    assert e.readout.value and "explorer-point" in e.readout.value or kind == "elevation"
+    assert e in W.live_explorers()
+    e.fig.canvas.draw()  # renders headless
+
+
+@pytest.mark.parametrize("kind", list(MAIN))
+def test_main_slider_updates_state_and_artists_in_place(kind):
+    e = MAKERS[kind]()
+    name, value = MAIN[kind]
+    fig, artists, structure = e.fig, dict(e.artists), _structure(e)
+    before, state0 = _snapshot(e), e.state()
+    if kind == "weights":
+        e.controls["weights"][1].value = value
+        state0, state1 = {name: state0[name][1]}, {name: e.state()[name][1]}
+    else:
+        e.controls[name].value = value
+        state1 = e.state()
+    assert float(state1[name]) == pytest.approx(value), "the slider must set the state"
+    assert e.fig is fig and all(e.artists[k] is a for k, a in artists.items()), "artists must be updated in place"
+    assert _structure(e) == structure, "no artist may be added or removed"
+    after = _snapshot(e)
+    assert any(not _same_data(before[k], after[k]) for k in before), "no artist changed"
+    assert not _same_value(state0[name], state1[name])
+
+
+@pytest.mark.parametrize("kind", list(MAKERS))
+def test_play_moves_the_explorer(kind):
+    e = MAKERS[kind]()
+    play = e.controls["play"]
+    text0, before = e.readout.value, _snapshot(e)
+    play.value = (play.value + play.max // 3 + 1) % (play.max + 1)
+    assert e.readout.value != text0
+    after = _snapshot(e)
+    assert any(not _same_data(before[k], after[k]) for k in before)
+
+
+@pytest.mark.parametrize("kind", [k for k in MAKERS if k != "basis"])
+def test_dragging_moves_the_right_control_point(kind):
+    e = MAKERS[kind]()
+    P0 = np.array([[float(v) for v in row] for row in e.points])
+    index = 1
+    fig, line = e.fig, e.artists["polygon"]
+    target = _drag(e, "points", index, 30, -25)
+    P1 = np.array([[float(v) for v in row] for row in e.points])
+    moved = [i for i in range(len(P0)) if not np.allclose(P0[i], P1[i])]
+    assert moved == [index]
+    tolerance = float(e._snap) if e.snap else 1e-9
+    assert np.allclose(P1[index], target, atol=tolerance), (P1[index], target)
+    assert e.fig is fig and e.artists["polygon"] is line
+    assert np.allclose(line.get_xydata()[index], P1[index])
+    assert e._drag is None, "the release must end the drag"
+
+
+def test_drag_with_snap_keeps_points_exact_and_without_gives_floats():
+    e = W.casteljau_explorer()
+    assert e.snap
+    _drag(e, "points", 2, 17, 9)
+    assert e.points.dtype == object and fmt(e.state()["point"]).count("/") >= 1
+    e.update(snap=False)
+    _drag(e, "points", 2, 13, 7)
+    assert e.points.dtype == float
+    assert re.search(r"C\(t\) = <span class='explorer-point'>\(\d+\.\d+", e.readout.value)
+
+
+def test_press_away_from_points_does_not_drag():
+    e = W.casteljau_explorer()
+    e.canvas.draw()
+    P0 = e.points.copy()
+    ax = e.ax
+    x, y = ax.transAxes.transform((0.02, 0.98))
+    _mouse(e, "button_press_event", x, y)
+    _mouse(e, "motion_notify_event", x + 40, y - 40)
+    _mouse(e, "button_release_event", x + 40, y - 40)
+    assert np.all(e.points == P0)
+
+
+@pytest.mark.parametrize("kind", list(MAKERS))
+def test_reset_restores_the_initial_state(kind):
+    e = MAKERS[kind]()
+    initial, pictures = e.state(), _snapshot(e)
+    if kind in MAIN:
+        name, value = MAIN[kind]
+        e.controls[name].value = value
+    if kind == "basis":
+        _drag(e, "knots", 3, 20, 0)
+    else:
+        _drag(e, "points", 0, 20, 15)
+    assert e.state().keys() == initial.keys()
+    e.reset_button.click()
+    now = e.state()
+    for key in e._initial:
+        a, b = now[key], initial[key]
+        if isinstance(a, np.ndarray):
+            assert np.all(a == b), key
+        else:
+            assert a == b, key
+    after = _snapshot(e)
+    assert all(_same_data(pictures[k], after[k]) for k in pictures)
+
+
+@pytest.mark.parametrize("kind", list(MAKERS))
+def test_update_rejects_unknown_entries_and_bad_values(kind):
+    e = MAKERS[kind]()
+    state = e.state()
+    with pytest.raises(TypeError, match="unknown state entries"):
+        e.update(nonsense=1)
+    key = "points" if "points" in e._state else "knots"
+    with pytest.raises((TypeError, ValueError)):
+        e.update(**{key: "abc"})
+    _state_equal({k: state[k] for k in e._state}, {k: e.state()[k] for k in e._state})
+
+
+def test_control_errors_become_messages_not_exceptions():
+    e = W.deboor_explorer(degree=2)
+    e._from_control(t=100)  # outside the domain
+    assert "outside" in e.message.value and "explorer-error" in e.message.value
+    assert e.t == sympy.Rational(17, 4)
+    e.update(t=5)
+    assert e.message.value == ""
+
+
+# ----------------------------------------------------------------------------------------------
+# de Casteljau
+# ----------------------------------------------------------------------------------------------
+
+
+def test_casteljau_exact_readout_and_decimals_for_floats():
+    e = W.casteljau_explorer()
+    assert "(5/2, 3/8)" in e.readout.value  # Bensid exemple 2.2
+    assert "(3/2, -1/2)" in e.readout.value and "(2, 1/4)" in e.readout.value
+    e.controls["t"].value = 0.25
+    assert e.t == sympy.Rational(1, 4)
+    assert fmt(bezier.de_casteljau(e.points, sympy.Rational(1, 4))) in e.readout.value
+    f = W.casteljau_explorer([[1.0, -2.0], [2.0, 1.0], [3.0, 1.0], [4.0, -1.0]])
+    assert re.search(r"explorer-point'>([^<]*)<", f.readout.value).group(1) == "(2.5, 0.375)"
+    assert re.search(r"explorer-point'>([^<]*)<", e.readout.value).group(1) == "(7/4, -19/64)"
+
+
+def test_casteljau_level_trace_hull_and_extrapolation():
+    e = W.casteljau_explorer()
+    assert len(e.artists["point"].get_xdata()) == 1
+    e.controls["level"].value = 1
+    assert len(e.artists["point"].get_xdata()) == 0
+    assert len(e.artists["levels"].get_segments()) == 1
+    e.controls["hull"].value = True
+    assert e.artists["hull"].get_visible()
+    e.controls["trace"].value = True
+    trace = e.artists["trace"].get_xydata()
+    assert e.artists["trace"].get_visible() and trace[-1][0] <= float(e.state()["point"][0]) + 1e-9
+    e.controls["t"].value = 1.4
+    assert e.t == Q("1.4")
+    assert np.allclose([float(v) for v in e.state()["point"]], bezier.evaluate(e.points, [1.4])[0])
+
+
+def test_casteljau_update_with_new_number_of_points():
+    e = W.casteljau_explorer()
+    line = e.artists["levels"]
+    e.update(points=[[0, 0], [1, 2], [3, 3], [4, 0], [6, 1]])
+    assert e.level == 4 and e.controls["level"].max == 4 and e.artists["levels"] is line
+    assert fmt(e.state()["point"]) == fmt(bezier.de_casteljau(e.points, sympy.Rational(1, 2)))
+
+
+# ----------------------------------------------------------------------------------------------
+# subdivision, elevation, derivatives
+# ----------------------------------------------------------------------------------------------
+
+
+def test_subdivision_halves_and_depth():
+    e = W.subdivision_explorer()
+    left, right = bezier.subdivide(e.points, sympy.Rational(1, 2))
+    assert fmt(e.state()["left"]) == fmt(left) and fmt(e.state()["right"]) == fmt(right)
+    assert fmt(left) in e.readout.value
+    for depth in (0, 1, 3):
+        e.controls["depth"].value = depth
+        assert len(e.artists["left"].get_segments()) == 2 ** depth == len(e.artists["right"].get_segments())
+    with pytest.raises(ValueError, match="tau must lie"):
+        e.update(tau=2)
+
+
+def test_elevation_polygon():
+    e = W.elevation_explorer()
+    e.controls["times"].value = 2
+    E = bezier.elevate(e.points, 2)
+    assert np.allclose(e.artists["elevated"].get_xydata(), np.array(E, dtype=float))
+    assert fmt(E[1]) in e.readout.value
+
+
+def test_derivative_polynomial_and_rational():
+    e = W.derivative_explorer()
+    t = e.t
+    assert t == sympy.Rational(3, 10)
+    assert fmt(e.state()["velocity"]) == fmt(bezier.derivative(e.points, t, 1))
+    H = np.array(bezier.hodograph(e.points), dtype=float)
+    assert np.allclose(e.artists["hodograph_polygon"].get_xydata(), H)
+    assert np.allclose(e.artists["hodograph_point"].get_xydata()[0], [float(v) for v in e.state()["velocity"]])
+    assert e.state()["curvature"] == pytest.approx(float(bezier.curvature(e.points, t)))
+    e.controls["comb"].value = False
+    assert not e.artists["comb"].get_visible()
+    r = W.derivative_explorer([[1, 0], [1, 1], [0, 1]], [1, 1, 2], t=0.5)
+    want = rational.rational_derivatives([[1, 0], [1, 1], [0, 1]], [1, 1, 2], sympy.Rational(1, 2), 1)
+    assert fmt(r.state()["velocity"]) == fmt(want[1]) and r.state()["hodograph_points"] is None
+    assert r.state()["curvature"] == pytest.approx(1.0)
+    assert len(r.artists["hodograph_polygon"].get_xdata()) == 0
+    with pytest.raises(ValueError, match="one weight per control point"):
+        W.derivative_explorer([[1, 0], [1, 1], [0, 1]], [1, 2])
+
+
+# ----------------------------------------------------------------------------------------------
+# weights, NURBS
+# ----------------------------------------------------------------------------------------------
+
+
+def test_weights_conic_types_and_presets():
+    e = W.weights_explorer()
+    assert e.state()["conic"] == "ellipse" and "(3/5, 4/5)" in e.readout.value  # Bensid exemple 3.3
+    e.controls["weights"][1].value = 2.0
+    assert e.state()["conic"] == "hyperbola" and e.weights[1] == 2.0
+    e.preset("parabola")
+    assert e.state()["conic"] == "parabola"
+    e.preset("circle")
+    assert fmt(e.state()["shoulder"]) == "(sqrt(2)/2, sqrt(2)/2)" and e.state()["conic"] == "ellipse"
+    xy = e.artists["curve"].get_xydata()
+    np.testing.assert_allclose(np.hypot(xy[:, 0], xy[:, 1]), 1, atol=1e-12)
+    e.presets["hyperbola"].click()
+    assert e.state()["conic"] == "hyperbola"
+    with pytest.raises(ValueError, match="positive"):
+        e.update(weights=[1, -1, 1])
+
+
+def test_nurbs_circle_exact_and_weight_sliders():
+    e = W.nurbs_explorer()
+    assert "x² + y² = 1" in e.readout.value and "(4/5, 3/5)" in e.readout.value
+    assert len(e.controls["weights"]) == 7
+    e.controls["weights"][1].value = 1.5
+    assert e.weights[1] == Q("1.5")
+    xy = e.artists["curve"].get_xydata()
+    assert np.abs(np.hypot(xy[:, 0], xy[:, 1]) - 1).max() > 0.01
+    e.controls["kind"].value = "nine"
+    assert len(e.points) == 9 and len(e.controls["weights"]) == 9
+    P, w, U, d = nurbs.circle(kind="nine")
+    assert fmt(e.state()["point"]) == fmt(nurbs.de_boor(P, w, U, d, sympy.Rational(1, 8)))
+    assert "x² + y² = 1" in e.readout.value
+
+
+# ----------------------------------------------------------------------------------------------
+# basis functions and knots
+# ----------------------------------------------------------------------------------------------
+
+
+def test_basis_values_support_and_knot_editing():
+    e = W.basis_explorer()
+    assert list(e.knots) == [1, 2, 4, 5, 7, 9, 11]
+    e.update(t=6)
+    assert list(e.state()["values_at_t"]) == list(bspline.basis_all(2, e.knots, 6))
+    assert "17/24" in e.readout.value  # N_{2,2}(6), Bensid exemple 4.1
+    e.controls["selected"].value = 1
+    rect = e.artists["support"]
+    assert (rect.get_x(), rect.get_x() + rect.get_width()) == (2.0, 7.0)
+    e.controls["knot"].value = 3
+    e.duplicate_knot()
+    assert list(e.knots) == [1, 2, 4, 5, 5, 7, 9, 11]
+    e.remove_knot(0)
+    assert list(e.knots) == [2, 4, 5, 5, 7, 9, 11]
+    e.add_knot(Q("13/2"))
+    assert list(e.knots) == [2, 4, 5, 5, Q("13/2"), 7, 9, 11]
+    e.controls["degree"].value = 3
+    assert e.degree == 3 and e.controls["selected"].max == len(e.knots) - 5
+
+
+@pytest.mark.parametrize("text, message", [("0, 2, 1", "non-decreasing"), ("0, a, 1", "must be a number"),
+                                           ("", "at least two numbers"), ("0, 1", "at least degree + 2")])
+def test_invalid_knot_text_shows_a_message(text, message):
+    e = W.basis_explorer()
+    knots = e.knots.copy()
+    e.knot_text.value = text
+    assert message in e.message.value and "explorer-error" in e.message.value
+    assert list(e.knots) == list(knots)
+    assert e.knot_text.value == text, "the text stays so that it can be corrected"
+    e.knot_text.value = "0, 0, 0, 1/2, 1, 1, 1"
+    assert e.message.value == "" and list(e.knots) == Q([0, 0, 0, "1/2", 1, 1, 1]).tolist()
+
+
+def test_parse_knots():
+    assert W.parse_knots("[0, 1.5; 2]").tolist() == [0, Q("3/2"), 2]
+    with pytest.raises(TypeError):
+        W.parse_knots([0, 1])
+
+
+def test_dragging_a_knot_is_clamped_between_its_neighbours():
+    e = W.basis_explorer()
+    assert e.snap
+    _drag(e, "knots", 3, -400, 0)  # far to the left: stops at t_2 = 4
+    assert list(e.knots) == [1, 2, 4, 4, 7, 9, 11]
+    assert e.knot == 3
+    _drag(e, "knots", 3, 25, 0)
+    assert e.knots[2] == 4 and 4 < e.knots[3] < 7 and e.knots.dtype == object
+
+
+# ----------------------------------------------------------------------------------------------
+# de Boor and knot insertion
+# ----------------------------------------------------------------------------------------------
+
+
+def test_deboor_table_matches_bensid_5_3_exactly():
+    e = W.deboor_explorer(degree=2)
+    tab = bspline.de_boor_levels(*W.BENSID_5_1[:3], sympy.Rational(17, 4))
+    assert e.state()["span"] == 2
+    for alpha in ("α=3/4", "α=1/12", "α=1/4"):
+        assert alpha in e.readout.value
+    assert fmt(tab.point) in e.readout.value
+    e.controls["level"].value = 1
+    assert len(e.artists["point"].get_xdata()) == 0 and e.readout.value.count("α=") == 2
+    e.controls["t"].value = 5.5
+    assert e.state()["span"] == 3
+
+
+def test_deboor_default_cubic_and_given_points():
+    e = W.deboor_explorer()
+    assert e.degree == 3 and e.t == Q("2.7") and e.state()["span"] == 4  # Bensid exemple 6.2: r = 4
+    f = W.deboor_explorer([[0, 0], [1, 2], [2, 2], [3, 0], [4, 1]], degree=2)
+    assert list(f.knots) == list(bspline.clamped_knots(5, 2))
+    with pytest.raises(ValueError, match="knots"):
+        W.deboor_explorer([[0, 0], [1, 2], [2, 2]], knots=[0, 1, 2], degree=2)
+
+
+def test_knot_insertion_preview_commit_and_point_on_curve():
+    e = W.knot_insertion_explorer(degree=2)  # Bensid exemple 5.4
+    assert fmt(e.state()["new_points"]) == "[(0, 0), (6, 12), (10, 12), (14, 8), (16, 4)]"
+    assert e.state()["on_curve"] is None and len(e.artists["on_curve"].get_xdata()) == 0
+    e.controls["times"].value = 2
+    k = e.state()["on_curve"]
+    assert k == 3 and list(e.state()["new_points"][k]) == list(bspline.de_boor(e.points, e.knots, 2, 2))
+    assert np.allclose(e.artists["on_curve"].get_xydata(), [[12, 10]])
+    assert "lies on the curve" in e.readout.value
+    from course_lib import plotting
+
+    ts, new_xy = plotting.bspline_samples(e.state()["new_points"], e.state()["new_knots"], 2, W.CURVE_SAMPLES)
+    np.testing.assert_allclose(e.artists["new_curve"].get_xydata(), new_xy)
+    np.testing.assert_allclose(new_xy, bspline.evaluate(e.points, e.knots, 2, ts), atol=1e-12)  # the same curve
+    e.insert_button.click()
+    assert len(e.points) == 6 and list(e.knots) == [0, 0, 0, 1, 2, 2, 3, 3, 3]
+    e.controls["times"].value = 3
+    assert e.state()["times_used"] == 1 and "at most 1 more" in e.message.value
+
+
+# ----------------------------------------------------------------------------------------------
+# headless notebook
+# ----------------------------------------------------------------------------------------------
+
+
+def test_demo_notebook_executes_headless():
+    """ipympl without a front end (nbclient, as nbval runs it): every cell runs cleanly."""
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    nb = nbformat.read(ROOT / "tests" / "data" / "explorers_demo.ipynb", as_version=4)
+    nbclient.NotebookClient(nb, timeout=600, kernel_name="python3").execute()
+    outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs]
+    assert not [o for o in outputs if o.output_type == "error" or o.get("name") == "stderr"]
+    views = [o for o in outputs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
+    assert len(views) == 9
