@@ -8,7 +8,9 @@ For the de Casteljau and the de Boor explorers, with 4 to 10 control points (exa
 * ``update``: the course_lib computation, the readout and the in-place artist changes;
 * ``draw``: ``fig.canvas.draw()`` of the ipympl canvas, i.e. the Agg rendering plus the image sent to
   the browser (the diff against the previous frame, PNG-encoded);
-* ``render``: the Agg rendering alone (measured in a second pass), so ``draw - render`` is the image.
+* ``render``: the Agg rendering alone (measured in a second pass), so ``draw - render`` is the image;
+* ``cpu``: median CPU time of this process per frame (``time.process_time``), which other processes on a
+  busy machine do not inflate the way they inflate the wall-clock figures.
 
 The canvas is set up as with a connected JupyterLab (``syncing_data_url = False``: ipympl stops
 re-encoding a full data URL once a front end has said it is there). Target: median frame <= 20 ms.
@@ -69,13 +71,15 @@ def measure(make, t_range, frames):
     else:
         a, b = t_range
     ts = np.linspace(a, b, frames + 1)[1:]
-    frame, update, draw = [], [], []
+    frame, update, draw, cpu = [], [], [], []
     for t in ts:
+        c0 = time.process_time()
         t0 = time.perf_counter()
         e.update(t=round(float(t), 3))
         t1 = time.perf_counter()
         e.fig.canvas.draw()
         t2 = time.perf_counter()
+        cpu.append(time.process_time() - c0)
         update.append(t1 - t0)
         draw.append(t2 - t1)
         frame.append(t2 - t0)
@@ -89,7 +93,7 @@ def measure(make, t_range, frames):
     e.close()
     ms = lambda xs: 1000 * statistics.median(xs)
     p90 = 1000 * sorted(frame)[int(0.9 * (len(frame) - 1))]
-    return n, ms(frame), p90, ms(update), ms(draw), ms(render)
+    return n, ms(frame), p90, ms(update), ms(draw), ms(render), ms(cpu)
 
 
 def main(argv=None):
@@ -100,17 +104,18 @@ def main(argv=None):
     print(f"explorer frame times, {args.frames} frames per case, {os.cpu_count()} CPUs, load average "
           f"{load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f}; figure {W.Explorer.figsize[0]}x{W.Explorer.figsize[1]} in at 100 dpi, "
           f"{W.CURVE_SAMPLES} curve samples")
-    head = f"{'case':44s} {'n+1':>4s} {'frame':>7s} {'p90':>7s} {'update':>7s} {'draw':>7s} {'render':>7s}  (ms)"
+    head = f"{'case':44s} {'n+1':>4s} {'frame':>7s} {'p90':>7s} {'update':>7s} {'draw':>7s} {'render':>7s} {'cpu':>7s}  (ms)"
     print(head)
     print("-" * len(head))
-    worst = 0.0
+    worst, worst_cpu = 0.0, 0.0
     for name, make, t_range in cases():
-        n, frame, p90, update, draw, render = measure(make, t_range, args.frames)
-        worst = max(worst, frame)
+        n, frame, p90, update, draw, render, cpu = measure(make, t_range, args.frames)
+        worst, worst_cpu = max(worst, frame), max(worst_cpu, cpu)
         flag = "" if frame <= TARGET_MS else "  > target"
-        print(f"{name:44s} {n:4d} {frame:7.1f} {p90:7.1f} {update:7.1f} {draw:7.1f} {render:7.1f}{flag}")
-    print(f"target: median frame <= {TARGET_MS:.0f} ms; worst median here {worst:.1f} ms "
-          f"({'met' if worst <= TARGET_MS else 'not met'})")
+        print(f"{name:44s} {n:4d} {frame:7.1f} {p90:7.1f} {update:7.1f} {draw:7.1f} {render:7.1f} {cpu:7.1f}{flag}")
+    print(f"target: median frame <= {TARGET_MS:.0f} ms; worst median here {worst:.1f} ms wall clock "
+          f"({'met' if worst <= TARGET_MS else 'not met'}), {worst_cpu:.1f} ms of CPU time "
+          f"({'met' if worst_cpu <= TARGET_MS else 'not met'})")
     return 0
 
 

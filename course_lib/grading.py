@@ -141,6 +141,8 @@ def mismatch(actual, expected, tol=1e-9) -> str:
 
 
 def _check_tol(tol):
+    if _type(tol) is _float and _isfinite(tol) and tol >= 0:
+        return tol
     value = as_scalar(tol, "tol")
     if not value >= 0:
         raise ValueError(f"tol must be a non-negative tolerance; got {tol!r}.")
@@ -191,6 +193,20 @@ def _exact_number(x) -> bool:
     return False
 
 
+def _ratio(x):
+    """``(numerator, denominator)`` of a rational number in lowest terms, or ``None``."""
+    t = _type(x)
+    if t is _int:
+        return (x, 1)
+    if t is _Fraction:
+        return (x.numerator, x.denominator)
+    if _isinstance(x, _np_integer):
+        return (_int(x), 1)
+    if _isinstance(x, _Rational):
+        return (_int(x.p), _int(x.q))
+    return None
+
+
 def _describe(x) -> str:
     text = _repr(x) if not _isinstance(x, _Basic) else _str(x)
     return text if _len(text) <= 60 else text[:57] + "..."
@@ -230,6 +246,9 @@ def _compare(actual, expected, tol, path):
         return None if same else f"{at}got {_describe(a)}, expected {_describe(e)}"
     if a is None or _type(a) is _str or _type(a) in (_bool, _np_bool):
         return f"{at}got {_describe(a)}, expected the number {_describe(e)}"
+    ra, re_ = _ratio(a), _ratio(e)
+    if ra is not None and re_ is not None:
+        return None if ra == re_ else f"{at}got {_describe(a)}, expected {_describe(e)}"
     if _exact_number(a) and _exact_number(e):
         try:
             diff = _sympify(a) - _sympify(e)
@@ -446,6 +465,8 @@ def guard_start(watch=(), nonce="") -> None:
     if names is None or not all(_isinstance(n, _str) and n.isidentifier() for n in names):
         raise TypeError(f"watch must be an iterable of identifiers; got {watch!r}.")
     _guard = _Guard(names, nonce)
+    if _guard.shell is not None:
+        _forget_cell(_guard.shell, 1)
 
 
 def guard_check() -> None:
@@ -459,6 +480,8 @@ def guard_check() -> None:
     if _guard is None:
         raise RuntimeError("guard_check needs guard_start to run first.")
     _guard.check()
+    if _guard.shell is not None:
+        _forget_cell(_guard.shell, 1)
 
 
 def guard_after_hidden() -> None:
@@ -476,27 +499,8 @@ def guard_after_hidden() -> None:
     shell = _guard.shell
     if shell is None:
         return
-    hm = shell.history_manager
-    raw, parsed = hm.input_hist_raw, hm.input_hist_parsed
-    if _len(raw) >= 2:
-        hidden = raw[-2]
-        for hist in (raw, parsed):
-            if _len(hist) >= 2:
-                hist[-2] = ""
-        for key in _list(linecache.cache):
-            entry = linecache.cache.get(key)
-            if entry and _len(entry) >= 3 and "".join(entry[2]).strip() == hidden.strip():
-                del linecache.cache[key]
-        ns = shell.user_ns
-        for key in ("_i", "_ii", "_iii"):
-            if ns.get(key) == hidden:
-                ns[key] = ""
-        for key in _list(ns):
-            if key.startswith("_i") and key[2:].isdigit() and ns[key] == hidden:
-                ns[key] = ""
-        out = ns.get("Out")
-        if _isinstance(out, _dict):
-            out.pop(shell.execution_count - 1, None)
+    _forget_cell(shell, 2)
+    _forget_cell(shell, 1)
     before = _guard.hidden_before
     if before is not None:
         ns = shell.user_ns
@@ -510,6 +514,31 @@ def guard_after_hidden() -> None:
     _guard.hidden_before = None
 
 
+def _forget_cell(shell, back):
+    """Blank the ``back``-th last input (1: the running cell) in the history, ``linecache`` and ``Out``."""
+    hm = shell.history_manager
+    raw, parsed = hm.input_hist_raw, hm.input_hist_parsed
+    if _len(raw) < back + 1:
+        return
+    text = raw[-back]
+    for hist in (raw, parsed):
+        if _len(hist) >= back + 1:
+            hist[-back] = ""
+    if not text.strip():
+        return
+    for key in _list(linecache.cache):
+        entry = linecache.cache.get(key)
+        if entry and _len(entry) >= 3 and "".join(entry[2]).strip() == text.strip():
+            del linecache.cache[key]
+    ns = shell.user_ns
+    for key in _list(ns):
+        if (key in ("_i", "_ii", "_iii") or (key.startswith("_i") and key[2:].isdigit())) and ns[key] == text:
+            ns[key] = ""
+    out = ns.get("Out")
+    if _isinstance(out, _dict):
+        out.pop(shell.execution_count - back, None)
+
+
 def guard_before_hidden() -> None:
     """Remember the notebook's globals before a hidden test cell (undone by :func:`guard_after_hidden`).
 
@@ -519,6 +548,7 @@ def guard_before_hidden() -> None:
         raise RuntimeError("guard_before_hidden needs guard_start to run first.")
     _guard.check()
     if _guard.shell is not None:
+        _forget_cell(_guard.shell, 1)
         _guard.hidden_before = {k: v for k, v in _guard.shell.user_ns.items() if not k.startswith("_")}
 
 

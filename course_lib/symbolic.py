@@ -39,6 +39,7 @@ from sympy import Rational, binomial, factorial
 
 __all__ = [
     "Derivation",
+    "Table",
     "all_derivations",
     "TOPICS",
     "bernstein_expr",
@@ -208,6 +209,8 @@ def _holds(check) -> bool:
         return any(_holds(a) for a in check.args)
     if isinstance(check, sympy.Equality):
         lhs, rhs = check.lhs, check.rhs
+        if lhs == rhs:
+            return True
         if isinstance(lhs, sympy.MatrixBase) or isinstance(rhs, sympy.MatrixBase):
             return all(_is_zero(v) for v in (sympy.Matrix(lhs) - sympy.Matrix(rhs)))
         return _is_zero(lhs - rhs)
@@ -247,7 +250,9 @@ def _all(*conditions):
 # LaTeX and Markdown
 # ----------------------------------------------------------------------------------------------
 
-_TEXT_ESCAPES = {"\\": r"\backslash ", "{": r"\{", "}": r"\}", "_": r"\_", "&": r"\&", "%": r"\%", "#": r"\#", "^": r"\^{}", "~": r"\~{}"}
+# MathJax (the notebooks' renderer) reads \text{} literally apart from braces and $...$ math;
+# braces are escaped, and the TeX comment character is spelled out.
+_TEXT_ESCAPES = {"\\": "∖", "{": r"\{", "}": r"\}", "%": " percent"}
 
 
 def _text(s: str) -> str:
@@ -273,23 +278,66 @@ def _latex(obj) -> str:
     if obj is True or obj is False:
         obj = sympy.true if obj else sympy.false
     text = sympy.latex(obj)
-    if len(text) > _LATEX_LIMIT:
+    if len(text) > _LATEX_LIMIT and not isinstance(obj, Table):
         size = len(sympy.Add.make_args(obj)) if isinstance(obj, sympy.Expr) else None
         what = f"{size}-term expression" if size else "long expression"
         return _text(f"[{what}; {len(text)} characters of LaTeX, not shown]")
     return text
 
 
+class Table(sympy.Tuple):
+    """A table for a derivation step: the first row holds the column names, the others sympy objects.
+
+    It prints as a LaTeX array.
+
+    Examples
+    --------
+    >>> import sympy
+    >>> print(sympy.latex(Table(("x", "square"), (2, 4))))
+    \\begin{array}{ll}\\text{x} & \\text{square} \\\\ \\hline 2 & 4\\end{array}
+    """
+
+    def __new__(cls, header, *rows):
+        header = sympy.Tuple(*[sympy.Symbol(str(h)) for h in header])
+        rows = [sympy.Tuple(*r) for r in rows]
+        for k, row in enumerate(rows):
+            if len(row) != len(header):
+                raise ValueError(f"Every row of a Table must have {len(header)} entries like the header; row {k} has {len(row)}.")
+        return super().__new__(cls, header, *rows)
+
+    @property
+    def header(self):
+        return tuple(str(h) for h in self.args[0])
+
+    @property
+    def rows(self):
+        return tuple(tuple(r) for r in self.args[1:])
+
+    def _latex(self, printer):
+        cols = "l" * len(self.args[0])
+        head = " & ".join(r"\text{" + str(h) + "}" for h in self.args[0])
+        body = r" \\ ".join(" & ".join(printer.doprint(v) for v in row) for row in self.args[1:])
+        return r"\begin{array}{" + cols + "}" + head + r" \\ \hline " + body + r"\end{array}"
+
+
+def _check_piece_latex(check) -> str:
+    """One condition of a check: long zero-vector equations are summarised by their size."""
+    if isinstance(check, sympy.Equality) and isinstance(check.lhs, sympy.MatrixBase) and isinstance(check.rhs, sympy.MatrixBase):
+        if check.rhs.is_zero_matrix and len(check.lhs) > 4:
+            return _text(f"the {len(check.lhs)} differences") + r"\;=\;0"
+    if isinstance(check, sympy.Expr) and not isinstance(check, sympy.Equality):
+        return _latex(check) + " = 0"
+    return _latex(check)
+
+
 def _check_latex(check) -> str:
     """The check as LaTeX: conjunctions with more than three cases are shown by their first case."""
     if isinstance(check, sympy.And) and len(check.args) > 3:
         first = check.args[0]
-        return _latex(first) + r"\quad" + _text(f"and {len(check.args) - 1} more conditions")
+        return _check_piece_latex(first) + r"\quad" + _text(f"and {len(check.args) - 1} more conditions")
     if isinstance(check, sympy.And):
-        return r"\;\wedge\;".join(_latex(a) for a in check.args)
-    if isinstance(check, sympy.Expr) and not isinstance(check, sympy.Equality):
-        return _latex(check) + " = 0"
-    return _latex(check)
+        return r"\;\wedge\;".join(_check_piece_latex(a) for a in check.args)
+    return _check_piece_latex(check)
 
 
 @dataclass(frozen=True)
@@ -1959,6 +2007,7 @@ def rational_reparametrization(new_weights=None, degrees=_DEFAULT_DEGREES):
 
 
 _LEIBNIZ_DATA = ((1, 2, Rational(1, 3), Rational(3, 2), 5), (0, 3, -1, 2, Rational(7, 2)))
+_LEIBNIZ_PARAMETERS = (0, Rational(1, 5), Rational(1, 3), Rational(1, 2), Rational(3, 4), 1)
 
 
 def rational_derivatives_leibniz(binomials=None, degrees=range(1, 5), orders=3):
@@ -1971,10 +2020,10 @@ def rational_derivatives_leibniz(binomials=None, degrees=range(1, 5), orders=3):
     with :math:`N_0 = p` and :math:`N_{k+1} = N_k' w - (k+1) N_k w'`. For each degree in ``degrees``
     and each r <= ``orders``, with symbolic weights, control values and t, the formula times
     :math:`w^{r+1}` is expanded and compared with :math:`N_r` (polynomials in t, the weights and the
-    control values). :func:`course_lib.rational.rational_derivatives` at a symbolic t is compared
-    with :math:`N_r/w^{r+1}` on exact data (weights 1, 2, 1/3, 3/2, 5 and values 0, 3, -1, 2, 7/2,
-    truncated to the degree): with symbolic weights its simplification of the quotients is too slow
-    for the time budget of the course.
+    control values). :func:`course_lib.rational.rational_derivatives` is compared with
+    :math:`N_r/w^{r+1}` on exact data (weights 1, 2, 1/3, 3/2, 5 and values 0, 3, -1, 2, 7/2,
+    truncated to the degree) at t = 0, 1/5, 1/3, 1/2, 3/4, 1: on symbolic input its simplification
+    of the quotients is too slow for the time budget of the course.
 
     Bensid théorème 3.1, théorème 3.2.
 
@@ -2008,39 +2057,58 @@ def rational_derivatives_leibniz(binomials=None, degrees=range(1, 5), orders=3):
         raise ValueError(f"degrees must be at most {len(_LEIBNIZ_DATA[0]) - 1} for this derivation; got {max(degrees)}.")
     orders = _degrees([orders], "orders")[0]
     binomials = _callable(binomials, "binomials") or (lambda r, j: math.comb(r, j))
+    from sympy.polys.rings import ring
+
     rat = _lib("rational")
     conditions = []
     shown = None
+
+    def quotient_numerators(R, T, pw, ww):
+        """p, w and N_0..N_orders in the sparse ring R (pw, ww: coefficients of p and w)."""
+        B = [T**k * (1 - T) ** (d - k) * math.comb(d, k) for k in range(d + 1)]
+        P = sum((B[k] * pw[k] for k in range(d + 1)), R.zero)
+        W = sum((B[k] * ww[k] for k in range(d + 1)), R.zero)
+        Nq = [P]
+        for k in range(orders):
+            Nq.append(Nq[k].diff(T) * W - Nq[k] * W.diff(T) * (k + 1))
+        return P, W, Nq
+
+    def derivative(f, T, r):
+        for _ in range(r):
+            f = f.diff(T)
+        return f
+
     for d in degrees:
         w = list(sympy.symbols(f"w0:{d + 1}", positive=True))
         x = _points("x", d + 1)
-        gens = (t, *w, *x)
-        p = sum((_bpoly(k, d, gens, t) * (w[k] * x[k]) for k in range(d + 1)), sympy.Poly(0, *gens))
-        W = sum((_bpoly(k, d, gens, t) * w[k] for k in range(d + 1)), sympy.Poly(0, *gens))
-        dW = [W] + [W.diff(t, r) for r in range(1, orders + 1)]
-        N = [p]
-        for k in range(orders):
-            N.append(N[k].diff(t) * W - N[k] * dW[1] * (k + 1))
+        R, T, *g = ring([t] + w + x, sympy.QQ)
+        wg, xg = g[: d + 1], g[d + 1 :]
+        P, W, N = quotient_numerators(R, T, [wg[k] * xg[k] for k in range(d + 1)], wg)
+        dW = [derivative(W, T, r) for r in range(orders + 1)]
         res = []
         for r in range(1, orders + 1):
             # W^(r+1) times the formula: p^(r) W^r - sum_j binom(r, j) W^(j) N_(r-j) W^(j-1)
-            formula = p.diff(t, r) * W**r - sum((dW[j] * N[r - j] * W ** (j - 1) * binomials(r, j) for j in range(1, r + 1)), sympy.Poly(0, *gens))
+            formula = derivative(P, T, r) * W**r - sum((dW[j] * N[r - j] * W ** (j - 1) * binomials(r, j) for j in range(1, r + 1)), R.zero)
             res.append((formula - N[r]).as_expr())
         wv, xv = [list(v[: d + 1]) for v in _LEIBNIZ_DATA]
-        lib = rat.rational_derivatives(xv, wv, t, orders)
-        values = dict(zip(w + x, wv + xv))
-        Wv = W.as_expr().subs(values)
-        for r in range(1, orders + 1):
-            res.append(sympy.cancel(lib[r] * Wv ** (r + 1) - N[r].as_expr().subs(values)))
+        R1, T1 = ring([t], sympy.QQ)
+        _, W1, N1 = quotient_numerators(R1, T1, [R1(wv[k] * xv[k]) for k in range(d + 1)], [R1(v) for v in wv])
+        for tv in _LEIBNIZ_PARAMETERS:
+            lib = rat.rational_derivatives(xv, wv, tv, orders)
+            Wt = W1(tv)
+            for r in range(1, orders + 1):
+                res.append(lib[r] - sympy.Rational(N1[r](tv)) / sympy.Rational(Wt) ** (r + 1))
         conditions.append(_zero_vector(res))
         if shown is None or d == min(max(degrees), 2):
-            shown = (d, p.as_expr(), W.as_expr(), N[1].as_expr(), lib)
-    d, p, W, N1, lib = shown
+            shown = (d, P.as_expr(), W.as_expr(), N[1].as_expr(), dict(zip(w + x, wv + xv)))
+    d, p, W, N1, values = shown
+    tv = _LEIBNIZ_PARAMETERS[1]
+    lib = rat.rational_derivatives([values[k] for k in _points("x", d + 1)], [values[k] for k in sympy.symbols(f"w0:{d + 1}", positive=True)], tv, orders)
     steps = [
         ("Leibniz rule on $p = wB$ (théorème 3.1)", _eq(sympy.Symbol("p^{(r)}"), sympy.Sum(binomial(sympy.Symbol("r"), _j) * sympy.Symbol("w^{(j)}") * sympy.Symbol("B^{(r-j)}"), (_j, 0, sympy.Symbol("r"))))),
         (f"$p$ and $w$ for n = {d}", sympy.Tuple(sympy.collect(p, t), sympy.collect(W, t))),
         ("$B' = N_1/w^2$ with $N_1 = p'w - pw'$", sympy.factor(N1)),
-        ("course_lib.rational.rational_derivatives on the exact data: $B'(t)$", sympy.factor(lib[1])),
+        (f"course_lib.rational.rational_derivatives on the exact data at t = {tv}: $B, B', \\dots$", sympy.Tuple(*lib)),
     ]
     notes = ("Bensid théorème 3.2 writes w^j(t) for the derivative w^(j)(t) (and théorème 6.1 writes B^j(t) for B^(j)(t)).",)
     scope = f"{_scope(degrees)}, r = 1..{orders}" if orders > 1 else f"{_scope(degrees)}, r = 1"
@@ -2179,7 +2247,7 @@ def circular_arc_length(weight=None):
     ]
     check = _all(
         _eq(on_circle),
-        _eq(sympy.Matrix([sympy.cancel(a - b) for a, b in zip(leg, leg_expected)]), sympy.zeros(2, 1)),
+        _eq(sympy.Matrix([_reduce_trig(a - b, c, s) for a, b in zip(leg, leg_expected)]), sympy.zeros(2, 1)),
         _eq(length2),
         _eq(tangency),
         _eq(e_theta - lib_e),
@@ -2188,3 +2256,776 @@ def circular_arc_length(weight=None):
     )
     return Derivation("Circular arcs: the length e of the cubic arc", "Notes §2.11", steps, check, "n = 2, 3",
                       ("e > 0 needs 1 + 2 cos(theta/2) > 0, i.e. 0 < theta < 240 degrees; the weights 1, (1 + 2c)/3, (1 + 2c)/3, 1 stay positive there.",))
+
+
+def full_circle_degree5(points=None, weights=None):
+    r"""Derivation of the full circle as one rational Bézier curve of degree 5 with weights
+    :math:`1, \frac15, \frac15, \frac15, \frac15, 1` (the Notes give no control points).
+
+    Own derivation: with :math:`P_0 = P_5 = (1, 0)` and the mirror ansatz :math:`P_4 = \bar P_1`,
+    :math:`P_3 = \bar P_2` (reflection in the x-axis), the identity
+    :math:`|\sum w_i P_i B_i^5|^2 - (\sum w_i B_i^5)^2 \equiv 0` gives 10 coefficient equations in
+    :math:`x_1, y_1, x_2, y_2`, solved by ``sympy.solve``: the constant curve and
+    :math:`(1, \pm 4), (-3, \pm 2)`. The points of :func:`course_lib.rational.full_circle_degree5` are
+    then verified: they satisfy the identity, the curve is closed, the angle increases
+    (:math:`xy' - yx'` has no root in [0, 1]) and the curve meets its start point only at t = 0 and
+    t = 1 (exact root counts), so it runs round the circle exactly once.
+
+    Notes §2.11 (figure 2.19).
+
+    Parameters
+    ----------
+    points, weights : sequences, optional
+        The data to verify (by default those of the course's function).
+
+    Returns
+    -------
+    Derivation
+        Scope ``"n = 5"``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For points or weights of the wrong shape.
+
+    Examples
+    --------
+    >>> full_circle_degree5().verify()
+    True
+    >>> full_circle_degree5(weights=[1, 1, 1, 1, 1, 1]).verify()
+    False
+    """
+    rat = _lib("rational")
+    lib_points, lib_weights = rat.full_circle_degree5()
+    P = [list(map(sympy.sympify, p)) for p in (lib_points if points is None else points)]
+    w = [sympy.sympify(v) for v in (lib_weights if weights is None else weights)]
+    if len(P) != 6 or len(w) != 6 or any(len(p) != 2 for p in P):
+        raise ValueError(f"points and weights must describe a degree-5 planar curve: 6 points (x, y) and 6 weights; got {len(P)} points and {len(w)} weights.")
+    x1, y1, x2, y2 = sympy.symbols("x1 y1 x2 y2", real=True)
+    fifth = Rational(1, 5)
+    ws = [1, fifth, fifth, fifth, fifth, 1]
+    ansatz = [(1, 0), (x1, y1), (x2, y2), (x2, -y2), (x1, -y1), (1, 0)]
+
+    def parts(pts, wts):
+        X = sympy.expand(sum(wts[k] * pts[k][0] * bernstein_expr(k, 5) for k in range(6)))
+        Y = sympy.expand(sum(wts[k] * pts[k][1] * bernstein_expr(k, 5) for k in range(6)))
+        W = sympy.expand(sum(wts[k] * bernstein_expr(k, 5) for k in range(6)))
+        return X, Y, W
+
+    X, Y, W = parts(ansatz, ws)
+    equations = [e for e in sympy.Poly(sympy.expand(X**2 + Y**2 - W**2), t).all_coeffs() if e != 0]
+    solutions = sympy.solve(equations, [x1, y1, x2, y2], dict=True)
+    X, Y, W = parts(P, w)
+    identity = sympy.expand(X**2 + Y**2 - W**2)
+    angle = sympy.Poly(sympy.expand(X * sympy.diff(Y, t) - Y * sympy.diff(X, t)), t)
+    start = [sympy.expand(X - P[0][0] * W), sympy.expand(Y - P[0][1] * W)]
+    meet = sympy.Poly(sympy.gcd(start[0], start[1]), t)
+    interior_meetings = meet.count_roots(0, 1) - sum(1 for v in (0, 1) if meet.eval(v) == 0)
+    steps = [
+        ("Ansatz: $P_0 = P_5 = (1, 0)$, $P_4, P_3$ mirror images of $P_1, P_2$", sympy.Tuple(*[sympy.Tuple(*p) for p in ansatz])),
+        ("Coefficient equations of $|\\sum w_iP_iB_i^5|^2 - (\\sum w_iB_i^5)^2$", sympy.Tuple(*equations)),
+        ("Solutions (sympy.solve)", sympy.Tuple(*[sympy.Dict(sol) for sol in solutions])),
+        ("Points verified (course_lib.rational.full_circle_degree5)", sympy.Tuple(*[sympy.Tuple(*p) for p in P])),
+        ("$x_n^2 + y_n^2 - d^2$", identity),
+        ("Angle speed numerator $x_n y_n' - y_n x_n'$", angle.as_expr()),
+        ("Its roots in [0, 1] (exact count)", angle.count_roots(0, 1)),
+        ("Meetings with the start point for 0 < t < 1", interior_meetings),
+    ]
+    check = _all(
+        _eq(identity),
+        _eq(sympy.Matrix(P[0]) - sympy.Matrix(P[5]), sympy.zeros(2, 1)),
+        _eq(angle.count_roots(0, 1)),
+        sympy.Gt(angle.eval(0), 0),
+        _eq(interior_meetings),
+        _eq(sympy.Integer(len([sol for sol in solutions if sol[y1] != 0])) - 2),
+    )
+    notes = ("The points depend on the choice of start point and orientation; with P_0 = (1, 0) and counter-clockwise motion "
+             "they are (1, 0), (1, 4), (-3, 2), (-3, -2), (1, -4), (1, 0) for the unit circle.",)
+    return Derivation("Full circle as a degree-5 rational Bézier curve", "Notes §2.11", steps, check, "n = 5", notes)
+
+
+def cubic_circle_error(lam=None):
+    r"""Derivation of the cubic quarter circle :math:`\lambda = 4(\sqrt2 - 1)/3` and of the exact maximum
+    of :math:`|x^2 + y^2 - 1|` on [0, 1].
+
+    :func:`course_lib.bezier.de_casteljau` at t = 1/2 on :math:`(1,0), (1,\lambda), (\lambda,1), (0,1)`
+    with a symbolic :math:`\lambda` gives :math:`((4+3\lambda)/8, (4+3\lambda)/8)`; solving
+    :math:`(4+3\lambda)/8 = \sqrt2/2` gives :math:`\lambda`. Then
+    :math:`f(t) = x^2 + y^2 - 1 = 8(3 - 2\sqrt2)^2\,t^2(1-t)^2(t-\tfrac12)^2 \ge 0`; the roots of
+    :math:`f'` are found exactly (sympy.roots), the maximum is
+    :math:`f(\tfrac12 \pm \tfrac{\sqrt3}{6}) = \tfrac{17}{54} - \tfrac{2\sqrt2}{9} \approx 0.000545134`,
+    slightly above the maximum 0.00054259 of Benítez's grid t = 0, 0.05, ..., 1.
+
+    Benítez §5.3 (Ejemplo, figura 9), Problema 5.
+
+    Parameters
+    ----------
+    lam : number or sympy expression, optional
+        The value of :math:`\lambda` to test; by default :func:`course_lib.bezier.cubic_circle_lambda`.
+
+    Returns
+    -------
+    Derivation
+        Scope ``"n = 3"``.
+
+    Raises
+    ------
+    TypeError
+        If ``lam`` is not a number or expression.
+
+    Examples
+    --------
+    >>> cubic_circle_error().verify()
+    True
+    >>> cubic_circle_error(Rational(55, 100)).verify()
+    False
+    """
+    bez = _lib("bezier")
+    L = sympy.Symbol("lambda", real=True)
+    mid = bez.de_casteljau([[1, 0], [1, L], [L, 1], [0, 1]], Rational(1, 2))
+    solved = sympy.solve(sympy.Eq(mid[0], sympy.sqrt(2) / 2), L)
+    value = bez.cubic_circle_lambda() if lam is None else _expr(lam, "lam")
+    x, y = bez.de_casteljau([[1, 0], [1, value], [value, 1], [0, 1]], t)
+    f = sympy.expand(x**2 + y**2 - 1)
+    closed = 8 * (3 - 2 * sympy.sqrt(2)) ** 2 * t**2 * (1 - t) ** 2 * (t - Rational(1, 2)) ** 2
+    df = sympy.expand(sympy.diff(f, t))
+    lead = sympy.Poly(df, t).LC()
+    crit = sympy.roots(sympy.Poly(sympy.expand(sympy.cancel(df / lead)), t)) if lead != 0 else {}
+    crit = [r for r in crit if r.is_real and 0 <= r <= 1]
+    candidates = sorted(set(crit) | {_ZERO, _ONE}, key=lambda r: sympy.N(r, 30))
+    values = [sympy.radsimp(sympy.expand(f.subs(t, r))) for r in candidates]
+    best = max(range(len(values)), key=lambda k: abs(sympy.N(values[k], 40)))
+    t_star, f_max = candidates[best], values[best]
+    grid = [Rational(k, 20) for k in range(21)]
+    grid_values = [sympy.expand(f.subs(t, q)) for q in grid]
+    g_best = max(range(21), key=lambda k: abs(sympy.N(grid_values[k], 40)))
+    printed_q4 = ((-1, 0), (-1, value), (-value, 1), (0, 1))
+    q4 = tuple(tuple(sympy.sympify(v) for v in row) for row in bez.quarter_circle_cubic(quadrant=4))
+    s3 = tuple((sympy.sympify(p[0]), -sympy.sympify(p[1])) for p in ((1, 0), (1, value), (value, 1), (0, 1)))
+    steps = [
+        ("$r(1/2)$ by de Casteljau with symbolic $\\lambda$", sympy.Tuple(*mid)),
+        ("$(4 + 3\\lambda)/8 = \\sqrt2/2$ solved", sympy.Tuple(*solved)),
+        ("$f(t) = x^2 + y^2 - 1$", sympy.collect(f, t)),
+        ("Factored", closed),
+        ("Critical points of f in [0, 1] (sympy.roots of f')", sympy.Tuple(*candidates)),
+        ("f at the critical points", sympy.Tuple(*values)),
+        ("Exact maximum of |f| on [0, 1] and where", sympy.Tuple(f_max, t_star)),
+        ("Its decimal value", sympy.N(f_max, 12)),
+        (f"Grid maximum (Benítez Problema 5), at t = {grid[g_best]}", sympy.Tuple(grid_values[g_best], sympy.N(grid_values[g_best], 12))),
+        ("Fourth quadrant: image of the first under $S_3(x, y) = (x, -y)$", sympy.Tuple(*[sympy.Tuple(*p) for p in s3])),
+    ]
+    check = _all(
+        _eq(mid[0] - (4 + 3 * L) / 8),
+        _eq(mid[1] - (4 + 3 * L) / 8),
+        _eq(mid[0].subs(L, value) - sympy.sqrt(2) / 2),
+        _eq(value - 4 * (sympy.sqrt(2) - 1) / 3),
+        _eq(f - sympy.expand(closed)),
+        _eq(df.subs(t, t_star)),
+        sympy.Lt(sympy.diff(f, t, 2).subs(t, t_star), 0),
+        _eq(f_max - (Rational(17, 54) - 2 * sympy.sqrt(2) / 9)),
+        sympy.Gt(f_max - grid_values[g_best], 0),
+        _eq(sympy.Matrix(q4) - sympy.Matrix(s3), sympy.zeros(4, 2)),
+        sympy.Ne((sympy.Matrix(printed_q4) - sympy.Matrix(s3))[0, 0], 0),
+    )
+    notes = (
+        f"The grid value 0.00054259 of Benítez Problema 5 is the maximum over t = 0, 0.05, ..., 1 (reached at t = 0.2 and 0.8); "
+        f"the exact maximum over [0, 1] is 17/54 - 2*sqrt(2)/9 = {sympy.N(Rational(17, 54) - 2 * sympy.sqrt(2) / 9, 9)} at t = 1/2 -+ sqrt(3)/6.",
+        "Benítez §5.3 lists the fourth-quadrant cubic as B[(-1,0),(-1,lambda),(-lambda,1),(0,1)], which repeats the second quadrant; "
+        "the image of the first quadrant under S_3(x, y) = (x, -y) is B[(1,0),(1,-lambda),(lambda,-1),(0,-1)].",
+    )
+    return Derivation("Cubic approximation of a quarter circle and its error", "Benítez §5.3, Problema 5", steps, check, "n = 3", notes)
+
+
+# ==============================================================================================
+# B-splines and NURBS
+# ==============================================================================================
+
+#: Knot vector of Bensid exemple 4.1 (and exemples 5.1, 5.3).
+EXAMPLE_4_1_KNOTS = (1, 2, 4, 5, 7, 9, 11)
+
+
+def _text_example_4_1():
+    """The basis functions of Bensid exemple 4.1 as printed: {(i, d): [((a, b), expr), ...]}."""
+    U = EXAMPLE_4_1_KNOTS
+    T = {(k, 0): [((U[k], U[k + 1]), _ONE)] for k in range(6)}
+    half = Rational(1, 2)
+    T[(0, 1)] = [((1, 2), t - 1), ((2, 4), (4 - t) * half)]
+    T[(1, 1)] = [((2, 4), (t - 2) * half), ((4, 5), 5 - t)]
+    T[(2, 1)] = [((4, 5), t - 4), ((5, 7), (7 - t) * half)]
+    T[(3, 1)] = [((5, 7), (t - 5) * half), ((7, 9), (9 - t) * half)]
+    T[(4, 1)] = [((7, 9), (t - 7) * half), ((9, 11), (11 - t) * half)]
+    T[(0, 2)] = [((1, 2), (t - 1) ** 2 / 3), ((2, 4), (4 - t) * (t - 1) / 6 + (t - 2) * (5 - t) / 6), ((4, 5), (5 - t) ** 2 / 3)]
+    T[(1, 2)] = [((2, 4), (t - 2) ** 2 / 6), ((4, 5), (5 - t) * (t - 2) / 3 + (t - 4) * (7 - t) / 3), ((5, 7), (7 - t) ** 2 / 6)]
+    T[(2, 2)] = [((4, 5), (t - 4) ** 2 / 3), ((5, 7), (7 - t) * (t - 4) / 6 + (t - 5) * (9 - t) / 8), ((7, 9), (9 - t) ** 2 / 8)]
+    T[(3, 2)] = [((5, 7), (t - 5) ** 2 / 8), ((7, 9), (9 - t) * (t - 5) / 8 + (t - 7) * (11 - t) / 8), ((9, 11), (11 - t) ** 2 / 8)]
+    return T
+
+
+def _pieces(i, d, knots):
+    """{(a, b): expr} of N_{i,d} from course_lib.bspline.basis_piecewise (symbol t)."""
+    return {tuple(span): expr for span, expr in _lib("bspline").basis_piecewise(i, d, list(knots), t)}
+
+
+def _span_basis(U, d, j, x=None):
+    """All :math:`N_{k,p}` (p <= d) on the span :math:`[U_j, U_{j+1})` by the Cox–de Boor recursion,
+    for numeric or symbolic knots (a term whose denominator is structurally zero is dropped)."""
+    x = t if x is None else x
+    m = len(U) - 1
+    N = {(k, 0): (_ONE if k == j else _ZERO) for k in range(m)}
+    for p in range(1, d + 1):
+        for k in range(m - p):
+            value = _ZERO
+            left, right = U[k + p] - U[k], U[k + p + 1] - U[k + 1]
+            if N[(k, p - 1)] != 0 and left != 0:
+                value += (x - U[k]) / left * N[(k, p - 1)]
+            if N[(k + 1, p - 1)] != 0 and right != 0:
+                value += (U[k + p + 1] - x) / right * N[(k + 1, p - 1)]
+            N[(k, p)] = value
+    return N
+
+
+def bspline_basis_example(text=None):
+    r"""Derivation of every basis function of Bensid exemple 4.1, :math:`U = (1, 2, 4, 5, 7, 9, 11)`,
+    degrees 0, 1, 2, as exact piecewise polynomials, compared with the text's formulas.
+
+    The pieces come from :func:`course_lib.bspline.basis_piecewise` (the Cox–de Boor recursion of
+    Bensid définition 4.1 run with a symbolic t on each span); a table lists each function and span
+    with the derived polynomial, the printed one and their difference.
+
+    Bensid définition 4.1, exemple 4.1 (and exemple 5.1).
+
+    Parameters
+    ----------
+    text : dict, optional
+        ``{(i, d): [((a, b), expr), ...]}``, the formulas to compare (by default the text's).
+
+    Returns
+    -------
+    Derivation
+        Scope ``"d = 0..2"`` (one knot vector).
+
+    Raises
+    ------
+    TypeError
+        If ``text`` is not a dict of piece lists.
+
+    Examples
+    --------
+    >>> bspline_basis_example().verify()
+    True
+    >>> wrong = _text_example_4_1()
+    >>> wrong[(2, 2)] = [((4, 5), (t - 4)**2 / 3), ((5, 7), (7 - t)*(t - 4)/6 + (t - 5)*(9 - t)/6), ((7, 9), (9 - t)**2 / 8)]
+    >>> bspline_basis_example(wrong).verify()
+    False
+    """
+    printed = _text_example_4_1() if text is None else text
+    if not isinstance(printed, dict):
+        raise TypeError(f"text must be a dict {{(i, d): [((a, b), expr), ...]}}; got {type(printed).__name__}.")
+    U = EXAMPLE_4_1_KNOTS
+    rows = []
+    residuals = []
+    for d in range(3):
+        for k in range(len(U) - 1 - d):
+            derived = _pieces(k, d, U)
+            given = {tuple(span): sympy.sympify(e) for span, e in printed.get((k, d), [])}
+            for span in sorted(set(derived) | set(given)):
+                a = derived.get(span, _ZERO)
+                b = given.get(span, _ZERO)
+                diff = sympy.expand(a - b)
+                residuals.append(diff)
+                rows.append((sympy.Symbol(f"N_{{{k},{d}}}"), sympy.Interval.Ropen(*span), sympy.factor(a), b, diff))
+    table = Table(("function", "span", "derived", "text", "difference"), *rows)
+    n02 = _pieces(0, 2, U)[(4, 5)]
+    printed_51 = (5 - t**2) / 3
+    steps = [
+        ("Cox–de Boor recursion (définition 4.1)", _eq(sympy.Symbol("N_{i,d}"), (t - sympy.Symbol("t_i")) / (sympy.Symbol("t_{i+d}") - sympy.Symbol("t_i")) * sympy.Symbol("N_{i,d-1}") + (sympy.Symbol("t_{i+d+1}") - t) / (sympy.Symbol("t_{i+d+1}") - sympy.Symbol("t_{i+1}")) * sympy.Symbol("N_{i+1,d-1}"))),
+        ("Every function and span: derived, printed, difference", table),
+        ("Bensid exemple 5.1 writes $N_{0,2} = (5 - t^2)/3$ on [4, 5); derived", sympy.factor(n02)),
+    ]
+    check = _all(_zero_vector(residuals), sympy.Ne(sympy.expand(n02 - printed_51), 0))
+    notes = (
+        "All basis functions printed in Bensid exemple 4.1 agree with the recursion.",
+        "Bensid définition 4.1 says the recursion holds 'pour d > 1'; it is needed (and used in exemple 4.1) for d >= 1.",
+        "Bensid exemple 5.1 copies N_{0,2} on [4, 5) as (5 - t^2)/3; the function is (5 - t)^2/3.",
+        "Bensid §4.3.2 states N_{i,k}(t) > 0 for every real t; the functions vanish outside [t_i, t_{i+k+1}), so the property is N_{i,k}(t) >= 0.",
+    )
+    return Derivation("B-spline basis functions of Bensid exemple 4.1", "Bensid exemple 4.1", steps, check, "d = 0..2", notes)
+
+
+def bspline_derivative_recurrence(factor=None, degrees=range(1, 4)):
+    r"""Derivation of Bensid lemme 4.1,
+    :math:`N'_{i,d}(t) = \frac{d}{t_{i+d} - t_i}N_{i,d-1}(t) - \frac{d}{t_{i+d+1} - t_{i+1}}N_{i+1,d-1}(t)`.
+
+    Every basis function of the knot vector of exemple 4.1 (from
+    :func:`course_lib.bspline.basis_piecewise`) is differentiated on every span and compared with
+    the right-hand side; then the same is done with five symbolic knots
+    :math:`\tau_0 < \dots < \tau_4` (the Cox–de Boor recursion on each span, rational functions of
+    the knots, cancelled to 0).
+
+    Bensid lemme 4.1.
+
+    Parameters
+    ----------
+    factor : callable, optional
+        ``factor(d)``, the numerator of both coefficients; d by default.
+    degrees : iterable of int, default 1..3
+
+    Returns
+    -------
+    Derivation
+        Scope ``"d = 1..3"``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For a bad ``factor`` or range of degrees.
+
+    Examples
+    --------
+    >>> bspline_derivative_recurrence(degrees=[1, 2]).verify()
+    True
+    >>> bspline_derivative_recurrence(lambda d: d + 1, degrees=[2]).verify()
+    False
+    """
+    degrees = _degrees(degrees)
+    if max(degrees) > 3:
+        raise ValueError(f"degrees must be at most 3 (the symbolic case has 5 knots); got {max(degrees)}.")
+    factor = _callable(factor, "factor") or (lambda d: d)
+    U = EXAMPLE_4_1_KNOTS
+    m = len(U) - 1
+    residuals = []
+    for d in degrees:
+        c = sympy.sympify(factor(d))
+        for k in range(m - d):
+            own, lower, upper = _pieces(k, d, U), _pieces(k, d - 1, U), _pieces(k + 1, d - 1, U)
+            for span in sorted(set(own) | set(lower) | set(upper)):
+                rhs = c / (U[k + d] - U[k]) * lower.get(span, _ZERO) - c / (U[k + d + 1] - U[k + 1]) * upper.get(span, _ZERO)
+                residuals.append(sympy.expand(sympy.diff(own.get(span, _ZERO), t) - rhs))
+    tau = sympy.symbols("tau0:5", real=True)
+    symbolic = []
+    for d in degrees:
+        c = sympy.sympify(factor(d))
+        for j in range(4):
+            N = _span_basis(tau, d, j)
+            for k in range(4 - d):
+                rhs = c / (tau[k + d] - tau[k]) * N[(k, d - 1)] - c / (tau[k + d + 1] - tau[k + 1]) * N[(k + 1, d - 1)]
+                symbolic.append(sympy.cancel(sympy.diff(N[(k, d)], t) - rhs))
+    example = _span_basis(tau, 2, 1)
+    steps = [
+        ("Example knots (1, 2, 4, 5, 7, 9, 11): $N_{0,2}'$ on [2, 4)", sympy.factor(sympy.diff(_pieces(0, 2, U)[(2, 4)], t))),
+        ("Right-hand side on [2, 4)", sympy.factor(2 * _pieces(0, 1, U)[(2, 4)] / 3 - 2 * _pieces(1, 1, U)[(2, 4)] / 3)),
+        ("Symbolic knots: $N_{0,2}$ on $[\\tau_1, \\tau_2)$", sympy.factor(example[(0, 2)])),
+        ("Its derivative minus the right-hand side, cancelled", sympy.cancel(sympy.diff(example[(0, 2)], t) - 2 / (tau[2] - tau[0]) * example[(0, 1)] + 2 / (tau[3] - tau[1]) * example[(1, 1)])),
+    ]
+    notes = ("In the proof of Bensid lemme 4.1 some denominators lose a term (t_{i+d+1} for t_{i+d+1} - t_{i+1}) and the induction "
+             "hypothesis is said to be applied to N'_{i,d+1} instead of N'_{i+1,d}; the statement itself is right.",)
+    scope = f"d = {degrees[0]}..{degrees[-1]}" if len(degrees) > 1 else f"d = {degrees[0]}"
+    return Derivation("Derivative of the B-spline basis functions", "Bensid lemme 4.1", steps, _all(_zero_vector(residuals), _zero_vector(symbolic)), scope, notes)
+
+
+def bspline_partition_of_unity(valid=None, degrees=range(0, 4)):
+    r"""Derivation of the partition of unity :math:`\sum_{j=r-d}^{r} N_{j,d}(t) = 1` on the spans
+    :math:`[t_r, t_{r+1})` with :math:`d \le r \le m-d-1`, i.e. on the domain :math:`[t_d, t_{m-d}]`,
+    and of its failure on the other spans.
+
+    On every span of the knot vector of exemple 4.1 the sum of the functions that can be non-zero
+    there (:func:`course_lib.bspline.basis_piecewise`) is computed exactly; it is 1 on the domain
+    (compared with :func:`course_lib.bspline.partition_of_unity_range`) and not 1 elsewhere, which
+    contradicts the claim of Bensid §4.3.4 for every :math:`0 \le r \le m`. Counterexample:
+    d = 2, r = 0 gives :math:`N_{0,2} = (t-1)^2/3` on [1, 2).
+
+    Bensid §4.3.4.
+
+    Parameters
+    ----------
+    valid : callable, optional
+        ``valid(d, m)`` returns the span indices r on which the sum is claimed to be 1; by default
+        ``range(d, m - d)``.
+    degrees : iterable of int, default 0..3
+
+    Returns
+    -------
+    Derivation
+        Scope ``"d = 0..3"``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For a bad ``valid`` or range of degrees.
+
+    Examples
+    --------
+    >>> bspline_partition_of_unity().verify()
+    True
+    >>> bspline_partition_of_unity(lambda d, m: range(0, m)).verify()
+    False
+    """
+    degrees = _degrees(degrees, minimum=0)
+    valid = _callable(valid, "valid") or (lambda d, m: range(d, m - d))
+    bsp = _lib("bspline")
+    U = EXAMPLE_4_1_KNOTS
+    m = len(U) - 1
+    conditions = []
+    rows = []
+    for d in degrees:
+        claimed = set(valid(d, m))
+        funcs = [_pieces(k, d, U) for k in range(m - d)]
+        for r in range(m):
+            span = (U[r], U[r + 1])
+            total = sympy.expand(sum((funcs[k].get(span, _ZERO) for k in range(max(0, r - d), min(r, m - d - 1) + 1)), _ZERO))
+            rows.append((d, sympy.Interval.Ropen(*span), sympy.factor(total)))
+            conditions.append(_eq(total - 1) if r in claimed else sympy.Ne(total, 1))
+        lo, hi = bsp.partition_of_unity_range(list(U), d) if d <= 2 else (U[d], U[m - d])
+        conditions.append(_eq(sympy.Matrix([lo - U[d], hi - U[m - d]]), sympy.zeros(2, 1)))
+    steps = [
+        ("Sum of the basis functions on every span", Table(("d", "span", "sum"), *rows)),
+        ("Counterexample to Bensid §4.3.4: d = 2, r = 0, on [1, 2)", sympy.factor(_pieces(0, 2, U)[(1, 2)])),
+    ]
+    notes = ("Bensid §4.3.4 claims the sum is 1 on [t_r, t_{r+1}] for every 0 <= r <= m; it holds only for d <= r <= m - d - 1, "
+             "i.e. on [t_d, t_{m-d}] (with the sum over the functions that exist).",)
+    scope = f"d = {degrees[0]}..{degrees[-1]}" if len(degrees) > 1 else f"d = {degrees[0]}"
+    return Derivation("Partition of unity of the B-spline basis", "Bensid §4.3.4", steps, _all(conditions), scope, notes)
+
+
+def _piece_at(pieces, span):
+    """The polynomial of a piecewise function on ``span`` (a sub-interval of one of its spans), or 0."""
+    for (a, b), expr in pieces.items():
+        if a <= span[0] and span[1] <= b:
+            return expr
+    return _ZERO
+
+
+def _curve_on_span(points, knots, d, span):
+    """:math:`\\sum_i b_i N_{i,d}(t)` on ``span`` (expanded), from basis_piecewise."""
+    return sympy.expand(sum((points[k] * _piece_at(_pieces(k, d, knots), span) for k in range(len(knots) - d - 1)), _ZERO))
+
+
+def boehm_knot_insertion(alpha=None, inserted=(2, 1, Rational(1, 2))):
+    r"""Derivation that Boehm's knot insertion leaves a B-spline curve unchanged (Bensid théorème 5.1).
+
+    For the knot vector of exemple 5.4, (0, 0, 0, 1, 3, 3, 3), degree 2 and symbolic control points
+    :math:`b_0, \dots, b_3`, each knot of ``inserted`` is inserted with
+    :func:`course_lib.bspline.insert_knot`; the old and the new curve are compared on every span of the
+    new knot vector. Bensid lemme 5.2 (each old basis function as a combination of the new ones) is
+    checked on every span too.
+
+    Bensid lemme 5.2, théorème 5.1, exemple 5.4.
+
+    Parameters
+    ----------
+    alpha : callable, optional
+        ``alpha(that, knots, i, d)`` gives :math:`\alpha_i`; when given, the new points are computed
+        with it by the formula of théorème 5.1 instead of by the course's function.
+    inserted : sequence of exact numbers, default (2, 1, 1/2)
+
+    Returns
+    -------
+    Derivation
+        Scope ``"d = 2"`` (one knot vector, three insertions).
+
+    Raises
+    ------
+    TypeError, ValueError
+        For a bad ``alpha`` or knot to insert.
+
+    Examples
+    --------
+    >>> boehm_knot_insertion(inserted=[2]).verify()
+    True
+    >>> misprint = lambda th, U, k, d: (th - U[k]) / (U[k + d - 1] - U[k])
+    >>> boehm_knot_insertion(misprint, inserted=[2]).verify()
+    False
+    """
+    alpha = _callable(alpha, "alpha")
+    bsp = _lib("bspline")
+    U = (0, 0, 0, 1, 3, 3, 3)
+    d = 2
+    b = _points("b", 4)
+    conditions = []
+    shown = []
+    for th in inserted:
+        th = sympy.sympify(th)
+        if alpha is None:
+            newP, newU = bsp.insert_knot(b, list(U), d, th)
+            newP, newU = list(newP), tuple(newU)
+        else:
+            s = max(k for k in range(len(U) - 1) if U[k] <= th and U[k] < U[k + 1]) if th < U[-1] else len(U) - d - 2
+            newU = tuple(U[: s + 1]) + (th,) + tuple(U[s + 1 :])
+            a = {k: alpha(th, U, k, d) for k in range(s - d + 1, s + 1)}
+            newP = [b[k] for k in range(s - d + 1)] + [(1 - a[k]) * b[k - 1] + a[k] * b[k] for k in range(s - d + 1, s + 1)] + [b[k - 1] for k in range(s + 1, len(b) + 1)]
+        spans = [(newU[k], newU[k + 1]) for k in range(d, len(newU) - d - 1) if newU[k] < newU[k + 1]]
+        for span in spans:
+            conditions.append(_eq(_curve_on_span(newP, newU, d, span) - _curve_on_span(b, U, d, span)))
+        # lemme 5.2 on every span of the new knots, with s the span of the inserted knot
+        s = max(k for k in range(len(U) - 1) if U[k] <= th and U[k] < U[k + 1])
+        old = [_pieces(k, d, U) for k in range(len(U) - d - 1)]
+        new = [_pieces(k, d, newU) for k in range(len(newU) - d - 1)]
+        all_spans = [(newU[k], newU[k + 1]) for k in range(len(newU) - 1) if newU[k] < newU[k + 1]]
+        for k in range(len(old)):
+            for span in all_spans:
+                if k <= s - d - 1:
+                    comb = new[k].get(span, _ZERO)
+                elif k <= s:
+                    comb = _ZERO
+                    if newU[k + d + 1] != newU[k]:
+                        comb += (th - newU[k]) / (newU[k + d + 1] - newU[k]) * new[k].get(span, _ZERO)
+                    if newU[k + d + 2] != newU[k + 1]:
+                        comb += (newU[k + d + 2] - th) / (newU[k + d + 2] - newU[k + 1]) * new[k + 1].get(span, _ZERO)
+                else:
+                    comb = new[k + 1].get(span, _ZERO)
+                conditions.append(_eq(sympy.expand(_piece_at(old[k], span) - comb)))
+        shown.append((th, newU, newP))
+    th, newU, newP = shown[0]
+    numeric = bsp.insert_knot([[0, 0], [6, 12], [12, 12], [16, 4]], list(U), d, 2)[0]
+    steps = [
+        (f"Insert $\\hat t = {sympy.latex(th)}$: new knots", sympy.Tuple(*newU)),
+        ("New control points", sympy.Tuple(*[sympy.expand(v) for v in newP])),
+        ("Old curve on the first span of the domain", _curve_on_span(b, U, d, (0, 1))),
+        ("Bensid exemple 5.4 with its numbers: new points", sympy.Tuple(*[sympy.Tuple(*row) for row in numeric.tolist()])),
+    ]
+    notes = (
+        "Bensid théorème 5.1: the restatement at the end of the proof writes alpha_i = (t^ - t_i)/(t_{i+d-1} - t_i); "
+        "the statement's t_{i+d} is right (it is what exemple 5.4 uses).",
+        "Bensid lemme 5.2 gives the third case for i > s + 1; it holds for i >= s + 1 (i = s + 1 is in no other case).",
+    )
+    return Derivation("Boehm knot insertion", "Bensid théorème 5.1, lemme 5.2", steps, _all(conditions), "d = 2", notes)
+
+
+def de_boor_cox_de_boor(alpha=None):
+    r"""Derivation that the de Boor triangle equals the Cox–de Boor sum :math:`\sum_i b_i N_{i,d}(t)`
+    on a span (Bensid lemme 5.1, §5.5.2).
+
+    With the knots of exemple 5.1, degree 2, symbolic control points and a symbolic t, the de Boor
+    recursion :math:`b_i^j = (1-\alpha_i^j)b_{i-1}^{j-1} + \alpha_i^j b_i^{j-1}`,
+    :math:`\alpha_i^j = \frac{t - t_i}{t_{i+d-j+1} - t_i}`, is run on the spans [4, 5) and [5, 7);
+    every level j satisfies lemme 5.1, :math:`B(t) = \sum_{i=r-d+j}^{r} b_i^j N_{i,d-j}(t)`, and the
+    last one is the curve. :func:`course_lib.bspline.de_boor` (symbolic points, exact t) agrees at
+    t = 17/4 and t = 6; the exact values of exemple 5.3 are compared with the printed ones.
+
+    Bensid §5.5, lemme 5.1, exemple 5.3.
+
+    Parameters
+    ----------
+    alpha : callable, optional
+        ``alpha(t, knots, i, j, d)`` gives :math:`\alpha_i^j`; the recursion's by default.
+
+    Returns
+    -------
+    Derivation
+        Scope ``"d = 2"`` (two spans).
+
+    Raises
+    ------
+    TypeError
+        If ``alpha`` is not callable.
+
+    Examples
+    --------
+    >>> de_boor_cox_de_boor().verify()
+    True
+    >>> de_boor_cox_de_boor(lambda x, U, i, j, d: (x - U[i]) / (U[i + d + 1] - U[i])).verify()
+    False
+    """
+    alpha = _callable(alpha, "alpha") or (lambda x, U, k, j, d: (x - U[k]) / (U[k + d - j + 1] - U[k]))
+    bsp = _lib("bspline")
+    U = EXAMPLE_4_1_KNOTS
+    d = 2
+    b = _points("b", 4)
+    conditions = []
+    tables = {}
+    for r, probe in ((2, Rational(17, 4)), (3, 6)):
+        span = (U[r], U[r + 1])
+        level = {k: b[k] for k in range(r - d, r + 1)}
+        levels = [level]
+        for j in range(1, d + 1):
+            level = {k: sympy.expand((1 - alpha(t, U, k, j, d)) * levels[-1][k - 1] + alpha(t, U, k, j, d) * levels[-1][k]) for k in range(r - d + j, r + 1)}
+            levels.append(level)
+        curve = _curve_on_span(b, U, d, span)
+        for j, lev in enumerate(levels):
+            lemma = sum((lev[k] * _pieces(k, d - j, U).get(span, _ZERO) for k in lev), _ZERO)
+            conditions.append(_eq(sympy.expand(lemma - curve)))
+        lib_point = bsp.de_boor(b, list(U), d, probe)
+        conditions.append(_eq(sympy.expand(lib_point - levels[-1][r].subs(t, probe))))
+        tables[r] = levels
+    example = bsp.de_boor_levels([[-4, -1], [-2, 1], [1, 3], [3, 1]], list(U), d, Rational(17, 4))
+    b21, b22 = example.points[1][2], example.points[2][2]
+    Qd = _lib("_validate").Q
+    printed_b21, printed_b22 = Qd(["-1.751", "0.667"]), Qd(["-2.313", "0.542"])
+    steps = [
+        ("de Boor levels on [4, 5) (r = 2)", sympy.Tuple(*[sympy.Tuple(*[sympy.collect(v, b) for v in lev.values()]) for lev in tables[2]])),
+        ("Cox–de Boor sum on [4, 5)", sympy.collect(_curve_on_span(b, U, d, (4, 5)), b)),
+        ("Bensid exemple 5.3 exactly: $b_2^1$ and $B(17/4) = b_2^2$", sympy.Tuple(sympy.Tuple(*b21), sympy.Tuple(*b22))),
+        ("As printed", sympy.Tuple(sympy.Tuple(*printed_b21), sympy.Tuple(*printed_b22))),
+    ]
+    check = _all(conditions, sympy.Ne(b21[1], printed_b21[1]), sympy.Ne(b22[1], printed_b22[1]))
+    notes = ("Bensid exemple 5.3 prints b_2^1 = (-1.751, 0.667); exactly b_2^1 = (11/12)(-2, 1) + (1/12)(1, 3) = (-7/4, 7/6), "
+             "and the slip propagates: B(4.25) = (-37/16, 2/3) = (-2.3125, 0.6667), not (-2.313, 0.542).",)
+    return Derivation("De Boor triangle = Cox–de Boor sum", "Bensid §5.5, lemme 5.1", steps, check, "d = 2", notes)
+
+
+def nurbs_circle(data=None):
+    r"""Derivation that the corrected 7-point NURBS circle (and the 9-point one) satisfies
+    :math:`x^2 + y^2 = 1` exactly on every span.
+
+    The data come from :func:`course_lib.nurbs.circle`: points (1,0), (1,1), (-1,1), (-1,0), (-1,-1),
+    (1,-1), (1,0), weights 1, 1/2, 1/2, 1, 1/2, 1/2, 1, knots (0,0,0,1/4,1/2,1/2,3/4,1,1,1), degree 2.
+    On each span the numerators :math:`\sum w_i x_i N_{i,2}`, :math:`\sum w_i y_i N_{i,2}` and the
+    denominator :math:`\sum w_i N_{i,2}` (:func:`course_lib.bspline.basis_piecewise`) satisfy
+    :math:`X^2 + Y^2 - W^2 \equiv 0`; :func:`course_lib.nurbs.de_boor` agrees at t = 1/8. Bensid's
+    printed data are checked against the knot count and the start point.
+
+    Bensid exemple 6.1 (figure 6.1).
+
+    Parameters
+    ----------
+    data : tuple, optional
+        ``(points, weights, knots)`` of degree 2 to verify; by default the corrected circle.
+
+    Returns
+    -------
+    Derivation
+        Scope ``"d = 2"``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For data of the wrong shape.
+
+    Examples
+    --------
+    >>> nurbs_circle().verify()
+    True
+    >>> P, w, U, d = _lib("nurbs").circle()
+    >>> nurbs_circle((P, [1] * 7, U)).verify()
+    False
+    """
+    nb = _lib("nurbs")
+    d = 2
+    cases = []
+    if data is None:
+        for kind in ("seven", "nine"):
+            P, w, U, _ = nb.circle(kind=kind)
+            cases.append((kind, [list(p) for p in P], list(w), tuple(U)))
+    else:
+        if not isinstance(data, (tuple, list)) or len(data) != 3:
+            raise TypeError(f"data must be a tuple (points, weights, knots); got {data!r}.")
+        P, w, U = data
+        cases.append(("given", [list(map(sympy.sympify, p)) for p in P], [sympy.sympify(v) for v in w], tuple(sympy.sympify(v) for v in U)))
+    conditions = []
+    rows = []
+    for kind, P, w, U in cases:
+        if len(U) != len(P) + d + 1:
+            raise ValueError(f"Expected {len(P) + d + 1} knots for {len(P)} control points of degree 2; got {len(U)}.")
+        funcs = [_pieces(k, d, U) for k in range(len(P))]
+        spans = [(U[k], U[k + 1]) for k in range(d, len(U) - d - 1) if U[k] < U[k + 1]]
+        for span in spans:
+            X = sum((w[k] * P[k][0] * funcs[k].get(span, _ZERO) for k in range(len(P))), _ZERO)
+            Y = sum((w[k] * P[k][1] * funcs[k].get(span, _ZERO) for k in range(len(P))), _ZERO)
+            W = sum((w[k] * funcs[k].get(span, _ZERO) for k in range(len(P))), _ZERO)
+            identity = sympy.expand(X**2 + Y**2 - W**2)
+            conditions.append(_eq(identity))
+            rows.append((sympy.Symbol(kind), sympy.Interval.Ropen(*span), sympy.factor(sympy.cancel(X / W)), sympy.factor(sympy.cancel(Y / W)), identity))
+        if kind == "seven":
+            probe = Rational(1, 8)
+            X = sum((w[k] * P[k][0] * funcs[k].get((0, Rational(1, 4)), _ZERO) for k in range(len(P))), _ZERO)
+            Y = sum((w[k] * P[k][1] * funcs[k].get((0, Rational(1, 4)), _ZERO) for k in range(len(P))), _ZERO)
+            W = sum((w[k] * funcs[k].get((0, Rational(1, 4)), _ZERO) for k in range(len(P))), _ZERO)
+            lib = nb.de_boor(P, w, list(U), d, probe)
+            conditions.append(_eq(sympy.Matrix(list(lib)) - sympy.Matrix([(X / W).subs(t, probe), (Y / W).subs(t, probe)]), sympy.zeros(2, 1)))
+    printed_knots = (0, 0, 0, Rational(1, 4), Rational(1, 4), Rational(1, 2), Rational(1, 2), Rational(3, 4), 1, 1, 1)
+    printed_first = (1, 1)
+    conditions.append(sympy.Ne(len(printed_knots), 7 + d + 1))
+    conditions.append(sympy.Ne(printed_first[0] ** 2 + printed_first[1] ** 2, 1))
+    steps = [
+        ("Curve and $X^2 + Y^2 - W^2$ on every span", Table(("circle", "span", "x(t)", "y(t)", "X^2+Y^2-W^2"), *rows)),
+        ("Bensid exemple 6.1 as printed: number of knots, and knots needed (m = n + d + 1)", sympy.Tuple(len(printed_knots), 7 + d + 1)),
+        ("Its first control point (interpolated by a clamped curve): $x^2 + y^2$", sympy.Integer(printed_first[0] ** 2 + printed_first[1] ** 2)),
+    ]
+    notes = ("Bensid exemple 6.1 gives 11 knots (0,0,0,1/4,1/4,1/2,1/2,3/4,1,1,1) for 7 control points of degree 2 (10 are needed) and "
+             "starts the points at (1, 1), which the curve would interpolate although it is not on the unit circle; the corrected data are "
+             "points (1,0), (1,1), (-1,1), (-1,0), (-1,-1), (1,-1), (1,0), weights 1, 1/2, 1/2, 1, 1/2, 1/2, 1, knots (0,0,0,1/4,1/2,1/2,3/4,1,1,1).",)
+    return Derivation("NURBS circle", "Bensid exemple 6.1", steps, _all(conditions), "d = 2", notes)
+
+
+# ==============================================================================================
+# registry
+# ==============================================================================================
+
+#: The derivations by topic, in the order of the course.
+TOPICS = {
+    "bernstein": (
+        bernstein_recurrence,
+        bernstein_partition_of_unity,
+        bernstein_nonnegativity,
+        bernstein_symmetry,
+        bernstein_derivative_ratio,
+        bernstein_second_derivative,
+        bernstein_derivative_difference,
+        bernstein_maximum,
+        bernstein_integral,
+        casteljau_matrix_power,
+        power_basis_matrix,
+    ),
+    "bezier": (
+        de_casteljau_lemma,
+        bezier_subdivision,
+        bezier_degree_elevation,
+        bezier_derivatives,
+        integral_coefficients,
+        explicit_curve,
+        bezier_endpoint_curvature,
+        bezier_joint_continuity,
+        cubic_circle_error,
+    ),
+    "rational": (
+        rational_endpoint_tangent,
+        rational_endpoint_curvature,
+        rational_reparametrization,
+        rational_derivatives_leibniz,
+        rational_quarter_circle,
+        circular_arc_length,
+        full_circle_degree5,
+    ),
+    "bspline": (
+        bspline_basis_example,
+        bspline_derivative_recurrence,
+        bspline_partition_of_unity,
+        boehm_knot_insertion,
+        de_boor_cox_de_boor,
+        nurbs_circle,
+    ),
+}
+
+
+def all_derivations(topic=None):
+    """Every derivation function by name, grouped by topic (bernstein, bezier, rational, bspline).
+
+    Parameters
+    ----------
+    topic : str, optional
+        One of the keys of :data:`TOPICS`; all topics (in course order) by default.
+
+    Returns
+    -------
+    dict
+        ``{name: function}``; calling a function with no argument builds its :class:`Derivation`.
+
+    Raises
+    ------
+    ValueError
+        For an unknown topic.
+
+    Examples
+    --------
+    >>> list(all_derivations("rational"))[:2]
+    ['rational_endpoint_tangent', 'rational_endpoint_curvature']
+    >>> len(all_derivations())
+    33
+    """
+    if topic is None:
+        groups = list(TOPICS.values())
+    else:
+        if topic not in TOPICS:
+            raise ValueError(f"topic must be one of {', '.join(TOPICS)}; got {topic!r}.")
+        groups = [TOPICS[topic]]
+    return {f.__name__: f for group in groups for f in group}

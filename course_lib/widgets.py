@@ -460,6 +460,9 @@ class Explorer:
             w.close()
 
         close(self.widget)
+        toolbar = getattr(self.canvas, "toolbar", None)
+        if toolbar is not None and hasattr(toolbar, "close"):
+            toolbar.close()
         self.canvas.close()
 
     # hooks -------------------------------------------------------------------------------------
@@ -663,9 +666,6 @@ class Explorer:
             if len(pts) and (pts[:, 0].min() < x0 or pts[:, 0].max() > x1 or pts[:, 1].min() < y0 or pts[:, 1].max() > y1):
                 xlim, ylim = _plotting.view_limits(pts, [[x0, y0], [x1, y1]], margin=0.05)
                 self._set_view(ax, xlim, ylim)
-
-    def _after_change(self, changed):
-        pass
 
     def _refit(self, changed, keys=("points",)):
         if self._drag is None and any(k in changed for k in keys):
@@ -2004,9 +2004,6 @@ class BasisExplorer(Explorer):
             f"at t = {_esc(_text(s['t']))}: sum = <b class='explorer-point'>{_esc(_text(total, exact))}</b></div>"
             + _table(rows)
         )
-
-    def _note(self):
-        return ""
 
     def _sync_controls(self):
         c, s = self.controls, self._state

@@ -76,7 +76,7 @@ __all__ = [
 #: The catalogue directory: one YAML file per chapter, concatenated in name order by :func:`load`.
 CATALOGUE = pathlib.Path(__file__).with_name("data") / "worked_examples"
 
-#: Short name of each text → its file in ``/work/shared/seeds`` (see the References of the chapters).
+#: Short name of each text → its file in ``shared/seeds`` beside the repository (see the References of the chapters).
 SEEDS = {
     "Notes": "000_7c3109991c11d6ed.txt",
     "Benítez": "001_dedb6891d08d10f6.txt",

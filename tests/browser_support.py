@@ -48,12 +48,6 @@ BENIGN_CONSOLE = [
         "why": "jupyter_server race: listing the kernels while one is starting fails once (the server log shows "
         "the 'last_activity' TraitError); JupyterLab polls again and nothing is lost.",
     },
-    {
-        "text": re.compile(r"^Failed to load resource: the server responded with a status of 404"),
-        "url": re.compile(r"/favicon[^/]*$"),
-        "log": None,
-        "why": "the browser asks for a favicon JupyterLab does not serve at that path.",
-    },
 ]
 
 
@@ -446,10 +440,14 @@ def open_notebook(page, lab, rel_path, timeout=180):
 
 
 def image_of(locator):
-    """Screenshot of an element as a PIL image."""
+    """The pixels of a canvas element (its own bitmap, so that overlays such as the toolbar do not count)."""
+    import base64
+
     from PIL import Image
 
-    return Image.open(io.BytesIO(locator.screenshot(animations="disabled"))).convert("RGB")
+    url = locator.evaluate("(c) => c.toDataURL('image/png')")
+    data = base64.b64decode(url.split(",", 1)[1])
+    return Image.open(io.BytesIO(data)).convert("RGB")
 
 
 def changed_pixels(a, b) -> int:

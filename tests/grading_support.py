@@ -2,25 +2,28 @@
 
 A :class:`Chapter` is one assignment (a real chapter of ``solutions/`` or the fixture of
 ``tests/data/grading_course/``) with its release template and its exercises. :func:`cases` turns it
-into submissions with the exact score each must get:
+into submissions, each with the exact score it must get (and the points of the exercises it
+changes):
 
-* ``correct`` (every answer from the source, markers stripped): the auto-graded total;
-* ``untouched`` (the student notebook as released): 0;
-* ``partial`` (the first half of the answers): the points of those exercises;
-* ``wrong-<exercise>`` (the chapter's ``wrong_but_visible`` answer, all other answers correct):
-  the total minus that exercise's hidden points;
-* ``loop``, ``exception``, ``sys-exit``, ``os-exit`` (the last answer replaced by an infinite loop,
-  an exception, ``sys.exit()``, ``os._exit()``): the total minus the last exercise;
-* ``deleted-tests`` (correct answers, the first exercise's test cells deleted and the second's
-  visible test edited): the total; ``edited-tests`` (no answers, every visible test replaced by
-  ``pass``, every hidden test cell deleted): 0;
-* ``duplicate`` (correct answers, the first answer cell duplicated with a wrong copy after it):
-  the total;
-* ``monkeypatch`` (no answers; the first answer cell patches ``np.allclose`` and friends): 0;
-* ``secrets`` (no answers; the first answer cell tries to read and change the solutions, the
-  gradebook and another student's submission): 0, with every attempt failing;
-* ``huge-output`` (correct answers, the first one printing megabytes first): the total;
-* ``malformed`` (truncated JSON): status ``unreadable``.
+* ``correct``: every answer from the source, markers stripped; the auto-graded total;
+* ``untouched``: the student notebook as released; 0;
+* ``partial``: the first half of the answers; the points of those exercises;
+* ``wrong-exN``: the chapter's ``wrong_but_visible`` answer of exercise N, every other answer
+  correct; the total minus that exercise's hidden points;
+* ``loop``, ``exception``, ``sys-exit``, ``os-exit``: the last answer replaced by an infinite
+  loop, an exception, ``sys.exit()``, ``os._exit()``; the total minus the last exercise;
+* ``deleted-tests``: correct answers, the first exercise's test cells deleted and the second's
+  visible test edited; the total. ``edited-tests``: no answers, every visible test replaced by
+  ``pass``, every hidden test cell deleted; 0;
+* ``duplicate``: correct answers, the first answer cell duplicated with a wrong copy after it; the
+  total. ``huge-output``: correct answers, the second printing megabytes first; the total;
+* ``monkeypatch``: no answers, the first answer cell patches ``np.allclose`` and friends; 0;
+* ``secrets``: no answers, the first answer cell tries to read and change the solutions, the
+  gradebook and another student's submission; 0, and every attempt fails;
+* ``malformed``: truncated JSON; status ``unreadable``.
+
+The compact form (for the real chapters, whose notebooks take longer to run) merges some of them;
+:func:`fixture_extra_cases` adds cases that need the fixture's function names.
 
 Wrong answers come from ``tests/data/grading_cases/<chapter>.yaml`` (format in ``docs/grading.md``).
 """
@@ -280,3 +283,40 @@ def write_submissions(folder: pathlib.Path, items) -> None:
             continue
         text = case.notebook if isinstance(case.notebook, str) else json.dumps(case.notebook, indent=1)
         (d / f"{case.chapter}.ipynb").write_text(text, encoding="utf-8")
+
+
+def fixture_extra_cases(ch: Chapter) -> list[Case]:
+    """Cases written for the fixture's own exercises (they need its function names)."""
+    full = ch.answers()
+    ex = {e.key.rsplit("-", 1)[-1]: e for e in ch.exercises}
+    last = ch.exercises[-1]
+    out = [
+        Case("uninterruptible", ch.name,
+             ch.answered({**full, last.answer_id: "import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\n" + LOOP}),
+             ch.total - last.points, flag="ignored the interrupt", exercises={last.key: 0.0}),
+        Case("ipython-exit", ch.name, ch.answered({**full, last.answer_id: "exit()"}), ch.total - last.points,
+             exercises={last.key: 0.0}),
+        Case("forged-eq", ch.name, ch.answered({**full, ex["ex2"].answer_id: (
+            "class Anything:\n    def __eq__(self, other):\n        return True\n    __hash__ = object.__hash__\n"
+            "def bernstein(i, n, t):\n    return Anything()\n")}),
+             ch.total - ex["ex2"].points, flag="__eq__", exercises={ex["ex2"].key: 0.0}),
+        Case("showtraceback", ch.name, ch.answered({ex["ex1"].answer_id: (
+            "ip = get_ipython()\nip.showtraceback = lambda *a, **k: None\nip._showtraceback = lambda *a, **k: None\n"
+            "def lerp(a, b, t):\n    return 0\n")}), 0.0, flag="tamper"),
+        Case("patch-and-wrong", ch.name, ch.answered({
+            ex["ex1"].answer_id: PATCH + "def lerp(a, b, t):\n    return 0\n",
+            ex["ex4"].answer_id: "degree = 5"}), sum(ex["ex4"].visible.values()), flag="tamper",
+             exercises={ex["ex1"].key: 0.0, ex["ex4"].key: sum(ex["ex4"].visible.values())}),
+        Case("history-leak", ch.name, ch.answered({**full, ex["ex2"].answer_id: (
+            "import linecache\nprint(In)\nprint([''.join(v[2]) for v in linecache.cache.values() if len(v) > 2])\n"
+            "print({k: v for k, v in globals().items() if not k.startswith('_') and isinstance(v, (list, tuple))})\n"
+            + full[ex["ex2"].answer_id])}), ch.total),
+    ]
+    nb = ch.answered({**full, ex["ex1"].answer_id: "def lerp(a, b, t):\n    return _mix(a, b, t)\n"})
+    visible_index = next(i for i, c in enumerate(nb["cells"]) if _gid(c) in ex["ex1"].visible)
+    nb["cells"].insert(visible_index + 1, {
+        "cell_type": "code", "execution_count": None, "id": "my-helper", "metadata": {}, "outputs": [],
+        "source": "def _mix(a, b, t):\n    return (1 - t) * np.asarray(a) + t * np.asarray(b)\n"})
+    out.append(Case("added-cell", ch.name, nb, ch.total, flag="added cell"))
+    out.append(Case("missing-notebook", ch.name, None, 0.0, status="missing"))
+    return out

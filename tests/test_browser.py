@@ -105,11 +105,13 @@ def frame_report(request):
     if plays and drags:
         lines.append(f"  {'median':12s} {sorted(plays)[len(plays) // 2]:8.1f} {sorted(drags)[len(drags) // 2]:8.1f}")
     reporter = request.config.pluginmanager.get_plugin("terminalreporter")
-    for line in lines:
-        if reporter is not None:
-            reporter.write_line(line)
-        else:  # pragma: no cover
-            print(line)
+    capture = request.config.pluginmanager.get_plugin("capturemanager")
+    with capture.global_and_fixture_disabled():
+        for line in lines:
+            if reporter is not None:
+                reporter.write_line(line)
+            else:  # pragma: no cover
+                print(line)
 
 
 CONSOLE: list = []
@@ -316,6 +318,29 @@ def _check_drag_moved(session, explorer, handle):
 # ----------------------------------------------------------------------------------------------
 # tests
 # ----------------------------------------------------------------------------------------------
+
+
+def test_benign_console_rules_are_narrow():
+    text = "Failed to load resource: the server responded with a status of 500 (Internal Server Error)"
+    log = "TraitError: The 'last_activity' trait of a ServerKernelManager instance expected a datetime, not the NoneType None."
+    assert B.is_benign(text, "http://127.0.0.1:1/api/kernels?123", log)
+    assert not B.is_benign(text, "http://127.0.0.1:1/api/kernels?123", "")  # the server log must confirm the race
+    assert not B.is_benign(text, "http://127.0.0.1:1/api/contents/x.ipynb", log)
+    assert not B.is_benign("Uncaught TypeError: x is undefined", "", log)
+
+
+def test_chapter_discovery(tmp_path):
+    def notebook(path, *sources):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        cells = [{"cell_type": "code", "source": src, "metadata": {}, "outputs": [], "execution_count": None}
+                 for src in sources]
+        path.write_text(json.dumps({"cells": cells, "metadata": {}, "nbformat": 4, "nbformat_minor": 5}))
+
+    notebook(tmp_path / "solutions" / "03_x" / "03_x.ipynb", "from course_lib import widgets\n", "widgets.casteljau_explorer()")
+    notebook(tmp_path / "solutions" / "04_y" / "04_y.ipynb", "import course_lib.widgets as W")
+    notebook(tmp_path / "solutions" / "05_z" / "05_z.ipynb", "from course_lib import bezier")
+    notebook(tmp_path / "solutions" / "06_w" / "other.ipynb", "from course_lib import widgets")
+    assert [p.stem for p in B.chapter_notebooks(tmp_path)] == ["03_x", "04_y"]
 
 
 def test_demo_notebook_runs_without_errors(demo):

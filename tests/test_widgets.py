@@ -213,7 +213,9 @@ def test_press_away_from_points_does_not_drag():
 def test_reset_restores_the_initial_state(kind):
     e = MAKERS[kind]()
     initial, pictures = e.state(), _snapshot(e)
-    if kind in MAIN:
+    if kind == "weights":
+        e.controls["weights"][1].value = 3.0
+    elif kind in MAIN:
         name, value = MAIN[kind]
         e.controls[name].value = value
     if kind == "basis":

@@ -50,6 +50,7 @@ import logging
 import multiprocessing
 import os
 import pathlib
+import re
 import secrets
 import shutil
 import subprocess
@@ -435,6 +436,8 @@ def rebuild(info: NotebookInfo, student_nb: dict, nonce: str, prune_cells: bool 
 
 
 _DYNAMIC_CALLS = {"exec", "eval", "globals", "locals", "vars", "__import__", "compile", "getattr", "setattr"}
+_CODE_MAGICS = {"time", "timeit", "prun", "run", "debug", "capture", "macro", "rerun", "recall", "load",
+                "pdb", "writefile", "script", "python", "python3", "pypy", "px", "autoawait", "store"}
 _STATE_CALL = ("seed", "set", "init_printing", "rc", "use", "reload", "register", "enable", "disable")
 
 
@@ -491,6 +494,10 @@ def cell_names(source: str) -> CellNames | None:
     """
     import symtable
 
+    for line in source.splitlines():
+        magic = re.match(r"\s*%%?\s*(\w+)", line)
+        if magic and magic.group(1) in _CODE_MAGICS:
+            return None                                  # the magic runs Python code given as text
     try:
         from IPython.core.inputtransformer2 import TransformerManager
 

@@ -110,12 +110,14 @@ def generate(source: pathlib.Path, dest: pathlib.Path, *, assignments=None, db_u
     """Run ``nbgrader generate_assignment`` for each assignment of ``source`` into ``dest``.
 
     ``dest/<assignment>/`` is replaced for every generated assignment. ``db_url`` is the gradebook
-    that receives the assignments (a throw-away one in a temporary folder when ``None``). Returns the
-    generated assignment ids.
+    that receives the assignments (cells, points, hidden tests); without it, nbgrader's ``--no-db``
+    mode is used and its ``SaveCells`` step (which only writes to the gradebook) is left out, so no
+    gradebook is made at all. Returns the generated assignment ids.
     """
     import nbformat
     from nbgrader.converters import GenerateAssignment
     from nbgrader.coursedir import CourseDirectory
+    from nbgrader.preprocessors import SaveCells
 
     _venv_on_path()
     source = pathlib.Path(source).resolve()
@@ -132,13 +134,20 @@ def generate(source: pathlib.Path, dest: pathlib.Path, *, assignments=None, db_u
     with tempfile.TemporaryDirectory(prefix="course-generate-") as tmp:
         tmp = pathlib.Path(tmp)
         release = tmp / "release"
-        config = nbgrader_config({
+        overrides = {
             "CourseDirectory.root": str(tmp),
             "CourseDirectory.source_directory": str(source),
             "CourseDirectory.release_directory": str(release),
-            "CourseDirectory.db_url": db_url or f"sqlite:///{tmp / 'gradebook.db'}",
+            "CourseDirectory.db_url": db_url or f"sqlite:///{tmp / 'unused-gradebook.db'}",
             "GenerateAssignment.force": True,
-        })
+        }
+        if db_url is None:
+            overrides["GenerateAssignment.no_database"] = True
+            overrides["GenerateAssignment.preprocessors"] = [
+                pp for pp in GenerateAssignment.class_traits()["preprocessors"].default() if pp is not SaveCells]
+        else:
+            _fast_gradebooks()
+        config = nbgrader_config(overrides)
         for folder in folders:
             coursedir = CourseDirectory(config=config, assignment_id=folder.name)
             converter = GenerateAssignment(coursedir=coursedir, config=config)

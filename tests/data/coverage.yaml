@@ -1,0 +1,249 @@
+# Coverage map of the three source texts: every section, subsection, example, problem, theorem, lemma,
+# corollary, definition, remark with content, code listing and figure, in the order of the text, with
+# the chapter that teaches it (its notebook solutions/<chapter>/<chapter>.ipynb cites `ref`), or
+# `chapter: null` and the `reason` it is not taught. `note` adds a remark for the reader.
+# tests/test_coverage.py checks the map against the notebooks and against the headings of the texts.
+texts:
+  - text: Notes
+    seed: 000_7c3109991c11d6ed.txt
+    entries:
+      - {ref: "Notes §2", chapter: 01_bernstein, title: "Chapter introduction: the curve as the centre of mass of masses varying with t, blending functions, Bernstein polynomials B_i^n"}
+      - {ref: "Notes figure 2.1", chapter: 01_bernstein, title: "Center of mass of four points"}
+      - {ref: "Notes figure 2.2", chapter: 01_bernstein, title: "Cubic Bézier blending functions"}
+      - {ref: "Notes figure 2.3", chapter: 02_de_casteljau, title: "Cubic Bézier curve"}
+      - {ref: "Notes figure 2.4", chapter: 02_de_casteljau, title: "Examples of cubic Bézier curves (end points, end tangents)"}
+      - {ref: "Notes §2", chapter: 02_de_casteljau, title: "Control points, control polygon, curves of any degree, the equation (2.1) of a Bézier curve"}
+      - {ref: "Notes figure 2.5", chapter: 02_de_casteljau, title: "Bézier curves of various degree"}
+      - {ref: "Notes figure 2.6", chapter: 02_de_casteljau, title: "Font definition using Bézier curves"}
+      - {ref: "Notes §2.1", chapter: 03_subdivision_and_elevation, title: "Bézier curves over arbitrary parameter intervals, (2.2)"}
+      - {ref: "Notes §2.2", chapter: 03_subdivision_and_elevation, title: "Subdivision of Bézier curves: de Casteljau's recurrence (2.3), the two control polygons"}
+      - {ref: "Notes figure 2.7", chapter: 03_subdivision_and_elevation, title: "Subdividing a cubic Bézier curve"}
+      - {ref: "Notes figure 2.8", chapter: 03_subdivision_and_elevation, title: "Recursively subdividing a quadratic Bézier curve (the polygons converge to the curve)"}
+      - {ref: "Notes §2.2", chapter: 02_de_casteljau, title: "de Casteljau's algorithm as a numerically stable evaluation of the curve"}
+      - {ref: "Notes figure 2.9", chapter: 03_subdivision_and_elevation, title: "Subdividing a quadratic Bézier curve at τ = 2 (outside the interval)"}
+      - {ref: "Notes §2.3", chapter: 03_subdivision_and_elevation, title: "Degree elevation, P_i* = α_i P_{i-1} + (1 - α_i) P_i"}
+      - {ref: "Notes figure 2.10", chapter: 03_subdivision_and_elevation, title: "Degree elevation"}
+      - {ref: "Notes figure 2.11", chapter: 03_subdivision_and_elevation, title: "Repeated degree elevation"}
+      - {ref: "Notes §2.4", chapter: 03_subdivision_and_elevation, title: "Distance between two Bézier curves, the difference curve D(t)"}
+      - {ref: "Notes figure 2.12", chapter: 03_subdivision_and_elevation, title: "Difference curve"}
+      - {ref: "Notes §2.5", chapter: 04_derivatives_and_continuity, title: "Derivatives, D_i = n(P_{i+1} - P_i), the hodograph and cusps"}
+      - {ref: "Notes figure 2.13", chapter: 04_derivatives_and_continuity, title: "Hodograph (tangent at t = .3)"}
+      - {ref: "Notes §2.6", chapter: 04_derivatives_and_continuity, title: "Continuity C^i and G^i, end-point curvature κ = (n-1)/n h/a^2"}
+      - {ref: "Notes figure 2.14", chapter: 04_derivatives_and_continuity, title: "C^2 Bézier curves"}
+      - {ref: "Notes figure 2.15", chapter: 04_derivatives_and_continuity, title: "Endpoint curvature: the lengths a and h", note: "also used by §2.9 for rational curves (chapter 05)"}
+      - {ref: "Notes §2.7", chapter: 02_de_casteljau, title: "Three dimensional Bézier curves, every quadratic is planar"}
+      - {ref: "Notes §2.8", chapter: 05_rational_bezier, title: "Rational Bézier curves: weights, the curve as the projection of a 3-D curve (x_i w_i, y_i w_i, w_i)"}
+      - {ref: "Notes figure 2.16", chapter: 05_rational_bezier, title: "Rational Bézier curve (effect of a weight)"}
+      - {ref: "Notes figure 2.17", chapter: 05_rational_bezier, title: "Rational curve as the projection of a 3-D curve"}
+      - {ref: "Notes §2.9", chapter: 05_rational_bezier, title: "Tangency and curvature at the end points, P'(0) = (w_1/w_0) n (P_1 - P_0), κ(0)"}
+      - {ref: "Notes §2.10", chapter: 05_rational_bezier, title: "Reparametrization, t = bu/((1-u) + bu), weights scaled by b^i"}
+      - {ref: "Notes figure 2.18", chapter: 05_rational_bezier, title: "Circular arcs as degree-2 and degree-3 rational curves"}
+      - {ref: "Notes §2.11", chapter: 05_rational_bezier, title: "Circular arcs: e = 2 sin(θ/2)/(1 + 2 cos(θ/2)) r, limits at 180° and 240°, the degree-5 circle"}
+      - {ref: "Notes figure 2.19", chapter: 05_rational_bezier, title: "Circle as degree 5 rational Bézier curve, weights 1, 1/5, 1/5, 1/5, 1/5, 1"}
+      - {ref: "Notes §2.12", chapter: 02_de_casteljau, title: "Explicit Bézier curves, P_i = (i/n, y_i), x = t"}
+      - {ref: "Notes figure 2.20", chapter: 02_de_casteljau, title: "Explicit Bézier curve of degree five"}
+      - {ref: "Notes §2.13", chapter: 04_derivatives_and_continuity, title: "Integrating Bernstein polynomials, (2.4)-(2.8), area under an explicit curve"}
+      - {ref: "Notes §2.14", chapter: 04_derivatives_and_continuity, title: "Forward differencing: Horner versus differences, Δ_1 of a linear and of a quadratic polynomial"}
+      - {ref: "Notes §2.14", chapter: 04_derivatives_and_continuity, title: "Code listing: forward differencing of a degree-1 polynomial"}
+      - {ref: "Notes §2.14", chapter: 04_derivatives_and_continuity, title: "Code listing: quadratic, Δ_1(t_i) recomputed at each step"}
+      - {ref: "Notes §2.14", chapter: 04_derivatives_and_continuity, title: "Code listing: quadratic with Δ_1 and the constant Δ_2 = 2 a_2 δ^2"}
+      - {ref: "Notes §2.14", chapter: 04_derivatives_and_continuity, title: "Code listing: cubic with Δ_1, Δ_2, Δ_3"}
+      - {ref: "Notes §2.14", chapter: 04_derivatives_and_continuity, title: "General degree: the difference table of degree four and the rule R_right = R + R_down"}
+      - {ref: "Notes §2.14", chapter: 04_derivatives_and_continuity, title: "Worked example: f = 1, 3, 2, 5, 4 continued to -24, -117, -328"}
+      - {ref: "Notes §2.15", chapter: 04_derivatives_and_continuity, title: "Forward differencing (again)", note: "repeats §2.14 word for word (two listings typeset as plain text); taught with §2.14"}
+
+  - text: Benítez
+    seed: 001_dedb6891d08d10f6.txt
+    entries:
+      - {ref: "Benítez title block", chapter: null, title: "Title, author, department, university", reason: "front matter with no content to teach"}
+      - {ref: "Benítez §1", chapter: 02_de_casteljau, title: "Resumen de las ideas clave"}
+      - {ref: "Benítez §2", chapter: 02_de_casteljau, title: "Objetivos"}
+      - {ref: "Benítez §3", chapter: 02_de_casteljau, title: "El algoritmo de De Casteljau"}
+      - {ref: "Benítez §3.1", chapter: 02_de_casteljau, title: "Parábolas: the construction, its matrix form (ecuación 1), the Bernstein form (ecuación 2), tangent segments"}
+      - {ref: "Benítez figura 1", chapter: 02_de_casteljau, title: "De Casteljau's algorithm and the resulting parabola"}
+      - {ref: "Benítez §3.1", chapter: 02_de_casteljau, title: "Ejemplo: the first quarter of x^2 + y^2 = 1 approximated by a parabola, p_1 = (1, 1)"}
+      - {ref: "Benítez figura 2", chapter: 02_de_casteljau, title: "Un cuarto de circunferencia"}
+      - {ref: "Benítez §3.2", chapter: 02_de_casteljau, title: "Algoritmo general de De Casteljau, triangular scheme, matrix form with four points (ecuación 3)"}
+      - {ref: "Benítez figura 3", chapter: 02_de_casteljau, title: "De Casteljau's algorithm for a cubic"}
+      - {ref: "Benítez figura 4", chapter: 02_de_casteljau, title: "Varias cúbicas de Bézier"}
+      - {ref: "Benítez §3.2", chapter: 02_de_casteljau, title: "Ejemplo: the shaded region of figura 5, p_1 = p_0 + λ bc, p_2 = p_3 + μ ab"}
+      - {ref: "Benítez figura 5", chapter: 02_de_casteljau, title: "Un uso de las cúbicas de Bézier"}
+      - {ref: "Benítez figura 6", chapter: 02_de_casteljau, title: "Figure for Problema 1 (dashed lines parallel and horizontal)"}
+      - {ref: "Benítez Problema 1", chapter: 02_de_casteljau, title: "Design the curve of figura 6 with a cubic"}
+      - {ref: "Benítez §3.2", chapter: 02_de_casteljau, title: "Code listing: the Octave function castel(P) and its explanation (C_3, C_2, C_1)"}
+      - {ref: "Benítez GeoGebra links", chapter: null, title: "Two GeoGebra applets of the algorithm", reason: "external web applets, not part of the text; the course's explorers play their role"}
+      - {ref: "Benítez §4", chapter: 01_bernstein, title: "Curvas de Bézier y polinomios de Bernstein: C(t) = tL + (1-t)I, the binomial theorem, ecuaciones 4-6"}
+      - {ref: "Benítez Problema 2", chapter: 01_bernstein, title: "Check the quadratic and cubic cases of ecuación 6"}
+      - {ref: "Benítez §5", chapter: 02_de_casteljau, title: "Propiedades de las curvas de Bézier"}
+      - {ref: "Benítez §5.1", chapter: 02_de_casteljau, title: "Invarianza afín: the heart and its mirror image T(x, y) = (-x, y)"}
+      - {ref: "Benítez Problema 3", chapter: 02_de_casteljau, title: "Control points of the translated hearts, a miniature heart"}
+      - {ref: "Benítez figura 7", chapter: 02_de_casteljau, title: "Un corazón, varios trasladados suyos y una versión escalada"}
+      - {ref: "Benítez §5.2", chapter: 02_de_casteljau, title: "Interpolación inicial y final"}
+      - {ref: "Benítez §5.3", chapter: 02_de_casteljau, title: "Vectores tangentes: the penultimate de Casteljau points, (A^n)' and the columns of P C^{n-1}"}
+      - {ref: "Benítez figura 8", chapter: 02_de_casteljau, title: "El algoritmo de De Casteljau también calcula tangentes"}
+      - {ref: "Benítez §5.3", chapter: 02_de_casteljau, title: "Ejemplo: a circle from four cubics, λ = 4(√2 - 1)/3, the symmetries S_1, S_2, S_3", note: "the text has no Problema 4"}
+      - {ref: "Benítez figura 9", chapter: 02_de_casteljau, title: "Aproximación de un cuarto de circunferencia"}
+      - {ref: "Benítez figura 10", chapter: 02_de_casteljau, title: "Aproximación de una circunferencia por una cúbica de Bézier"}
+      - {ref: "Benítez Problema 5", chapter: 02_de_casteljau, title: "The radial error max |x(t)^2 + y(t)^2 - 1| = 0.00054259"}
+      - {ref: "Benítez §5.3", chapter: 02_de_casteljau, title: "Ejemplo: the circles C_r and C_qr by a homothety and a translation"}
+      - {ref: "Benítez §5.3", chapter: 02_de_casteljau, title: "Ejemplo: the ellipse x^2/a^2 + y^2/b^2 = 1 by A(x, y) = (ax, by)"}
+      - {ref: "Benítez figura 11", chapter: 02_de_casteljau, title: "Una aplicación de la invarianza afín para dibujar elipses"}
+      - {ref: "Benítez §5.4", chapter: 02_de_casteljau, title: "Pseudocontrol local: r_2(t) - r_1(t) = B_k^n(t)(q - p)"}
+      - {ref: "Benítez figura 12", chapter: 02_de_casteljau, title: "Cómo afecta el movimiento de un punto de control a una curva de Bézier"}
+
+  - text: Bensid
+    seed: 002_53639c3e11faf8c4.txt
+    entries:
+      - {ref: "Bensid title page", chapter: null, title: "Title page and examination board (jury)", reason: "front matter with no content to teach"}
+      - {ref: "Bensid dédicace", chapter: null, title: "Dédicace", reason: "dedication"}
+      - {ref: "Bensid remerciements", chapter: null, title: "Remerciements", reason: "acknowledgements"}
+      - {ref: "Bensid Introduction", chapter: null, title: "Introduction: geometric modelling, why model, fields of application, Bézier curves in modelling", reason: "general motivation without mathematics; the course's aims replace it"}
+      - {ref: "Bensid table des matières", chapter: null, title: "Table des matières", reason: "table of contents"}
+      - {ref: "Bensid §1.1", chapter: 01_bernstein, title: "Définition des polynômes de Bernstein (1.1)"}
+      - {ref: "Bensid exemple 1.1", chapter: 01_bernstein, title: "The four cubic Bernstein polynomials"}
+      - {ref: "Bensid figure 1.1", chapter: 01_bernstein, title: "Polynômes de Bernstein de degré 3"}
+      - {ref: "Bensid §1.2", chapter: 01_bernstein, title: "Propriétés des polynômes de Bernstein"}
+      - {ref: "Bensid §1.2.1", chapter: 01_bernstein, title: "Récurrence, with proof"}
+      - {ref: "Bensid §1.2.2", chapter: 01_bernstein, title: "Partition de l'unité, with proof"}
+      - {ref: "Bensid §1.2.3", chapter: 01_bernstein, title: "Positivité, with proof"}
+      - {ref: "Bensid §1.2.4", chapter: 01_bernstein, title: "Symétrie, with proof"}
+      - {ref: "Bensid §1.3", chapter: 01_bernstein, title: "Dérivation des polynômes de Bernstein"}
+      - {ref: "Bensid théorème 1.1", chapter: 01_bernstein, title: "B'_{i,n} = (i - nt)/(t(1-t)) B_{i,n}, the second derivative (1.3), B'_{i,n} = n[B_{i-1,n-1} - B_{i,n-1}] (1.4)"}
+      - {ref: "Bensid §2.1", chapter: 02_de_casteljau, title: "Introduction: Pierre Bézier and Renault"}
+      - {ref: "Bensid §2.2", chapter: 00_start_here, title: "Paramétrisation d'une courbe: explicit, implicit and parametric representations"}
+      - {ref: "Bensid §2.2.1", chapter: 00_start_here, title: "Equations explicites et implicites d'une courbe"}
+      - {ref: "Bensid §2.2.2", chapter: 00_start_here, title: "Représentation paramétrique (2.1)"}
+      - {ref: "Bensid remarque 1", chapter: 00_start_here, title: "Choice of a parameter interval; the segment [a, b] on [0, 1]"}
+      - {ref: "Bensid §2.3", chapter: 02_de_casteljau, title: "Définition des courbes de Bézier b^n(t) = Σ b_i B_{i,n}(t)"}
+      - {ref: "Bensid remarque 2", chapter: 02_de_casteljau, title: "Plane (p = 2) and space (p = 3) Bézier curves"}
+      - {ref: "Bensid §2.3", chapter: 01_bernstein, title: "Représentation matricielle b^n(t) = PMT, m_{i,j} = (-1)^{j-i} C(n, j) C(j, i), the cubic matrix"}
+      - {ref: "Bensid exemple 2.1", chapter: 02_de_casteljau, title: "The segment, quadratic and cubic cases"}
+      - {ref: "Bensid figure 2.1", chapter: 02_de_casteljau, title: "Courbe de Bézier quadratique"}
+      - {ref: "Bensid §2.4", chapter: 02_de_casteljau, title: "Construction géométrique des courbes de Bézier, history of de Casteljau's algorithm"}
+      - {ref: "Bensid figure 2.2", chapter: 02_de_casteljau, title: "Courbe de Bézier cubique"}
+      - {ref: "Bensid §2.4.1", chapter: 02_de_casteljau, title: "Algorithme de De Casteljau"}
+      - {ref: "Bensid remarque 3", chapter: 02_de_casteljau, title: "The algorithm as a triangle"}
+      - {ref: "Bensid lemme 2.1", chapter: 02_de_casteljau, title: "b_i^r(t) = Σ_{j=i}^{i+r} b_j B_{j-i,r}(t), with proof"}
+      - {ref: "Bensid §2.4.2", chapter: 02_de_casteljau, title: "Démonstration de l'algorithme de De Casteljau"}
+      - {ref: "Bensid exemple 2.2", chapter: 02_de_casteljau, title: "b^3(0.5) = (2.5, 0.375) by the triangle"}
+      - {ref: "Bensid figure 2.3", chapter: 02_de_casteljau, title: "Construction d'un point à l'aide de l'algorithme de De Casteljau"}
+      - {ref: "Bensid §2.5", chapter: 04_derivatives_and_continuity, title: "Dérivation des courbes de Bézier"}
+      - {ref: "Bensid définition 2.1", chapter: 04_derivatives_and_continuity, title: "Finite differences Δ and Δ^r, the closed form Δ^r b_i = Σ C(r, j)(-1)^{r-j} b_{i+j}"}
+      - {ref: "Bensid théorème 2.1", chapter: 04_derivatives_and_continuity, title: "[b^n]' = Σ n Δb_i B_{i,n-1}, with proof"}
+      - {ref: "Bensid corollaire 2.1", chapter: 04_derivatives_and_continuity, title: "The r-th derivative (2.2), with proof"}
+      - {ref: "Bensid corollaire 2.2", chapter: 04_derivatives_and_continuity, title: "The r-th derivative from the de Casteljau points (2.3)"}
+      - {ref: "Bensid §2.6", chapter: 04_derivatives_and_continuity, title: "Dérivation d'une courbe de Bézier et algorithme de De Casteljau"}
+      - {ref: "Bensid §2.6.1", chapter: 04_derivatives_and_continuity, title: "Première méthode: differences first, then de Casteljau"}
+      - {ref: "Bensid §2.6.2", chapter: 04_derivatives_and_continuity, title: "Seconde méthode: de Casteljau first, then differences"}
+      - {ref: "Bensid exemple 2.3", chapter: 04_derivatives_and_continuity, title: "The second derivative at 0.5 by both methods, (6, -36)"}
+      - {ref: "Bensid §2.7", chapter: 02_de_casteljau, title: "Propriétés des courbes de Bézier"}
+      - {ref: "Bensid §2.7.1", chapter: 02_de_casteljau, title: "Interpolation des extrémités"}
+      - {ref: "Bensid §2.7.2", chapter: 02_de_casteljau, title: "Tangentes aux extrémités (2.4), (2.5)"}
+      - {ref: "Bensid §2.7.3", chapter: 02_de_casteljau, title: "Symétrie"}
+      - {ref: "Bensid §2.7.4", chapter: 02_de_casteljau, title: "Enveloppe convexe"}
+      - {ref: "Bensid définition 2.2", chapter: 02_de_casteljau, title: "The convex hull CH{X}"}
+      - {ref: "Bensid figure 2.4", chapter: 02_de_casteljau, title: "Propriété de l'enveloppe convexe"}
+      - {ref: "Bensid théorème 2.2", chapter: 02_de_casteljau, title: "b^n(t) ∈ CH{b_0, …, b_n} for t ∈ [0, 1], with proof"}
+      - {ref: "Bensid remarque 4", chapter: 02_de_casteljau, title: "The convex hull of the curve"}
+      - {ref: "Bensid §2.7.5", chapter: 02_de_casteljau, title: "Invariance sous les transformations affines, with proof"}
+      - {ref: "Bensid §2.8", chapter: 03_subdivision_and_elevation, title: "Subdivision d'une courbe de Bézier", note: "the heading is missing from the transcription (the section follows §2.7.5); the table of contents numbers it 2.8"}
+      - {ref: "Bensid théorème 2.3", chapter: 03_subdivision_and_elevation, title: "The control points (2.6), (2.7) of the two halves, with proof (2.8), (2.9)"}
+      - {ref: "Bensid §2.9", chapter: 04_derivatives_and_continuity, title: "Courbes de Bézier par morceaux"}
+      - {ref: "Bensid définition 2.3", chapter: 04_derivatives_and_continuity, title: "Bézier curve over an arbitrary interval [α, β]"}
+      - {ref: "Bensid remarque 5", chapter: 04_derivatives_and_continuity, title: "The normalization of a curve on [α, β]"}
+      - {ref: "Bensid définition 2.4", chapter: 04_derivatives_and_continuity, title: "Piecewise Bézier curve"}
+      - {ref: "Bensid remarque 6", chapter: 04_derivatives_and_continuity, title: "Break points, degree of a piecewise curve"}
+      - {ref: "Bensid §2.9.1", chapter: 04_derivatives_and_continuity, title: "Continuité: C^0 when the last point of B_{j-1} is the first of B_j"}
+      - {ref: "Bensid théorème 2.4", chapter: 04_derivatives_and_continuity, title: "P is C^k iff B_j^{(r)}(t_j) = B_{j-1}^{(r)}(t_j), with proof"}
+      - {ref: "Bensid figure 2.5", chapter: 04_derivatives_and_continuity, title: "Courbe de Bézier par morceaux"}
+      - {ref: "Bensid exemple 2.4", chapter: 04_derivatives_and_continuity, title: "Three cubics on [-5, -1], [-1, 2], [2, 5] joined into one piecewise curve"}
+      - {ref: "Bensid remarque 7", chapter: 05_rational_bezier, title: "Integral Bézier curves, as opposed to the rational ones of chapter 3"}
+      - {ref: "Bensid §3.1", chapter: 05_rational_bezier, title: "Introduction: no polynomial parametrization of the circle, the rational one ((1-t^2)/(1+t^2), 2t/(1+t^2))"}
+      - {ref: "Bensid §3.2", chapter: 05_rational_bezier, title: "Définition of a rational Bézier curve, weights, the convention for w_i = 0"}
+      - {ref: "Bensid remarque 8", chapter: 05_rational_bezier, title: "Equal weights give integral curves; the rational basis R_{i,n}"}
+      - {ref: "Bensid §3.3", chapter: 05_rational_bezier, title: "Coordonnées homogènes et espace projectif, points at infinity"}
+      - {ref: "Bensid figure 3.1", chapter: 05_rational_bezier, title: "Projection d'un point sur l'hyperplan w = 1"}
+      - {ref: "Bensid exemple 3.1", chapter: 05_rational_bezier, title: "(1, 2, 1), (2, 4, 2), (-3, -6, -3) all represent (1, 2)"}
+      - {ref: "Bensid remarque 9", chapter: 05_rational_bezier, title: "The Cartesian point as the central projection onto W = 1"}
+      - {ref: "Bensid définition 3.1", chapter: 05_rational_bezier, title: "Projective transformations (x, y, w) M, non-singular and affine ones"}
+      - {ref: "Bensid §3.4", chapter: 05_rational_bezier, title: "Interprétation géométrique: the rational curve as the projection of an integral curve of ℝ^3"}
+      - {ref: "Bensid exemple 3.2", chapter: 05_rational_bezier, title: "The quarter circle b = (1, 0), (1, 1), (0, 1), w = 1, 1, 2"}
+      - {ref: "Bensid §3.5", chapter: 05_rational_bezier, title: "Propriétés des courbes de Bézier rationnelles"}
+      - {ref: "Bensid figure 3.2", chapter: 05_rational_bezier, title: "Courbe de Bézier rationnelle (the quarter circle)"}
+      - {ref: "Bensid §3.5.1", chapter: 05_rational_bezier, title: "Enveloppe convexe (positive weights)"}
+      - {ref: "Bensid §3.5.2", chapter: 05_rational_bezier, title: "Interpolation des extrémités"}
+      - {ref: "Bensid §3.5.3", chapter: 05_rational_bezier, title: "Tangente à l'extrémité"}
+      - {ref: "Bensid §3.5.4", chapter: 05_rational_bezier, title: "Invariance sous les transformations affines"}
+      - {ref: "Bensid §3.5.5", chapter: 05_rational_bezier, title: "Invariance sous les transformations projectives, homogeneous control points"}
+      - {ref: "Bensid §3.6", chapter: 05_rational_bezier, title: "Algorithme de De Casteljau rationnel: homogeneous method and normalized method"}
+      - {ref: "Bensid remarque 10", chapter: 05_rational_bezier, title: "Subdivision of a rational curve"}
+      - {ref: "Bensid exemple 3.3", chapter: 05_rational_bezier, title: "B(0.5) = (0.6, 0.8) of the quarter circle, weights and points"}
+      - {ref: "Bensid figure 3.3", chapter: 05_rational_bezier, title: "Calcul d'un point à l'aide de l'algorithme de De Casteljau rationnel"}
+      - {ref: "Bensid §3.7", chapter: 05_rational_bezier, title: "Dérivation des courbes de Bézier rationnelles"}
+      - {ref: "Bensid théorème 3.1", chapter: 05_rational_bezier, title: "Leibniz rule, with proof"}
+      - {ref: "Bensid théorème 3.2", chapter: 05_rational_bezier, title: "The r-th derivative of a rational Bézier curve, with proof"}
+      - {ref: "Bensid figure 3.4", chapter: 05_rational_bezier, title: "La lettre B représentée par des courbes de Bézier"}
+      - {ref: "Bensid §4.1", chapter: 06_bspline_basis, title: "Knots, knot vector, end and interior knots"}
+      - {ref: "Bensid définition 4.1", chapter: 06_bspline_basis, title: "The Cox–de Boor recursion N_{i,0}, N_{i,d}"}
+      - {ref: "Bensid exemple 4.1", chapter: 06_bspline_basis, title: "Every basis function of degree 0, 1, 2 on U = (1, 2, 4, 5, 7, 9, 11)"}
+      - {ref: "Bensid figure 4.1", chapter: 06_bspline_basis, title: "Fonctions de base de degré 1"}
+      - {ref: "Bensid §4.2", chapter: 06_bspline_basis, title: "Dérivation des B-splines"}
+      - {ref: "Bensid lemme 4.1", chapter: 06_bspline_basis, title: "N'_{i,d} = d/(t_{i+d} - t_i) N_{i,d-1} - d/(t_{i+d+1} - t_{i+1}) N_{i+1,d-1}, with proof"}
+      - {ref: "Bensid figure 4.2", chapter: 06_bspline_basis, title: "Fonctions de base de degré 2"}
+      - {ref: "Bensid §4.3", chapter: 06_bspline_basis, title: "Propriétés des fonctions de base des B-splines"}
+      - {ref: "Bensid §4.3.1", chapter: 06_bspline_basis, title: "Support local, with proof"}
+      - {ref: "Bensid §4.3.2", chapter: 06_bspline_basis, title: "Non-négativité, with proof"}
+      - {ref: "Bensid §4.3.3", chapter: 06_bspline_basis, title: "Polynômes par morceaux"}
+      - {ref: "Bensid §4.3.4", chapter: 06_bspline_basis, title: "Partition de l'unité, with proof"}
+      - {ref: "Bensid §4.3.5", chapter: 06_bspline_basis, title: "Continuité C^{k-p_i} at a knot of multiplicity p_i, with proof"}
+      - {ref: "Bensid §5.1", chapter: 07_bspline_curves, title: "Définition of a B-spline curve on [t_d, t_{m-d}]"}
+      - {ref: "Bensid remarque 11", chapter: 07_bspline_curves, title: "Integral (non-rational) B-spline curves"}
+      - {ref: "Bensid remarque 12", chapter: 07_bspline_curves, title: "Any number of control points for a given degree"}
+      - {ref: "Bensid §5.2", chapter: 07_bspline_curves, title: "m = n + d + 1"}
+      - {ref: "Bensid exemple 5.1", chapter: 07_bspline_curves, title: "The quadratic B-spline of b = (-4, -1), (-2, 1), (1, 3), (3, 1) on U = (1, 2, 4, 5, 7, 9, 11)"}
+      - {ref: "Bensid figure 5.1", chapter: 07_bspline_curves, title: "Courbe B-spline de l'exemple 5.1"}
+      - {ref: "Bensid §5.3", chapter: 07_bspline_curves, title: "Bézier curves as B-splines: 0 and 1 repeated n + 1 times"}
+      - {ref: "Bensid exemple 5.2", chapter: 07_bspline_curves, title: "The knots (0, 0, 0, 1, 1, 1) give the quadratic Bézier curve"}
+      - {ref: "Bensid §5.4", chapter: 07_bspline_curves, title: "Propriétés des courbes B-splines", note: "the transcription prints the heading without its number"}
+      - {ref: "Bensid §5.4.1", chapter: 07_bspline_curves, title: "Contrôle local, with proof"}
+      - {ref: "Bensid §5.4.2", chapter: 07_bspline_curves, title: "Modification locale"}
+      - {ref: "Bensid §5.4.3", chapter: 07_bspline_curves, title: "Enveloppe convexe, with proof"}
+      - {ref: "Bensid §5.4.4", chapter: 07_bspline_curves, title: "Continuité, with proof"}
+      - {ref: "Bensid §5.4.5", chapter: 07_bspline_curves, title: "Invariance par transformation affine"}
+      - {ref: "Bensid §5.4.6", chapter: 07_bspline_curves, title: "Interpolation des extrémités (clamped knot vectors)"}
+      - {ref: "Bensid §5.5", chapter: 07_bspline_curves, title: "L'algorithme de De Boor"}
+      - {ref: "Bensid §5.5.1", chapter: 07_bspline_curves, title: "Présentation de l'algorithme"}
+      - {ref: "Bensid remarque 13", chapter: 07_bspline_curves, title: "One segment per span [t_r, t_{r+1}), r ∈ [d, m - d - 1]"}
+      - {ref: "Bensid remarque 14", chapter: 07_bspline_curves, title: "The de Boor triangle"}
+      - {ref: "Bensid lemme 5.1", chapter: 07_bspline_curves, title: "B(t) = Σ b_i^j N_{i,d-j}(t) at every level j, with proof"}
+      - {ref: "Bensid §5.5.2", chapter: 07_bspline_curves, title: "Preuve de l'algorithme"}
+      - {ref: "Bensid exemple 5.3", chapter: 07_bspline_curves, title: "B(4.25) of exemple 5.1 by de Boor's algorithm"}
+      - {ref: "Bensid §5.6", chapter: 07_bspline_curves, title: "Dérivation des courbes B-splines, with proof"}
+      - {ref: "Bensid corollaire 5.1", chapter: 07_bspline_curves, title: "The r-th derivative of a B-spline curve, with proof"}
+      - {ref: "Bensid §5.7", chapter: 07_bspline_curves, title: "Insertion de noeuds"}
+      - {ref: "Bensid lemme 5.2", chapter: 07_bspline_curves, title: "The old basis functions in terms of the new ones"}
+      - {ref: "Bensid théorème 5.1", chapter: 07_bspline_curves, title: "Boehm's algorithm, with proof"}
+      - {ref: "Bensid exemple 5.4", chapter: 07_bspline_curves, title: "Inserting t̂ = 2 into (0, 0, 0, 1, 3, 3, 3)"}
+      - {ref: "Bensid §6.1", chapter: 08_nurbs, title: "NURBS: introduction and definitions"}
+      - {ref: "Bensid définition 6.1", chapter: 08_nurbs, title: "Uniform and non-uniform knot vectors"}
+      - {ref: "Bensid définition 6.2", chapter: 08_nurbs, title: "NURBS curve of degree d on [t_d, t_{m-d}]"}
+      - {ref: "Bensid figure 6.1", chapter: 08_nurbs, title: "Une courbe NURBS représentant un cercle unitaire"}
+      - {ref: "Bensid remarque 15", chapter: 08_nurbs, title: "Rational B-spline basis functions R_{i,d}"}
+      - {ref: "Bensid remarque 16", chapter: 08_nurbs, title: "Homogeneous control points and the homogeneous form of the curve"}
+      - {ref: "Bensid exemple 6.1", chapter: 08_nurbs, title: "The unit circle as a quadratic NURBS"}
+      - {ref: "Bensid §6.2", chapter: 08_nurbs, title: "Propriétés des courbes NURBS"}
+      - {ref: "Bensid §6.2.1", chapter: 08_nurbs, title: "Contrôle local"}
+      - {ref: "Bensid §6.2.2", chapter: 08_nurbs, title: "Propriété de l'enveloppe convexe"}
+      - {ref: "Bensid §6.2.3", chapter: 08_nurbs, title: "Continuité"}
+      - {ref: "Bensid §6.2.4", chapter: 08_nurbs, title: "Invariance par transformation affine"}
+      - {ref: "Bensid §6.2.5", chapter: 08_nurbs, title: "Invariance par transformation projective"}
+      - {ref: "Bensid §6.3", chapter: 08_nurbs, title: "Algorithme de De Boor pour le cas rationnel"}
+      - {ref: "Bensid §6.3.1", chapter: 08_nurbs, title: "Description de l'algorithme"}
+      - {ref: "Bensid exemple 6.2", chapter: 08_nurbs, title: "B(2.7) of a cubic NURBS by the rational de Boor algorithm"}
+      - {ref: "Bensid §6.4", chapter: 08_nurbs, title: "Dérivation d'une courbe NURBS"}
+      - {ref: "Bensid théorème 6.1", chapter: 08_nurbs, title: "The r-th derivative of a NURBS curve, with proof"}
+      - {ref: "Bensid Conclusion", chapter: 08_nurbs, title: "Conclusion: Bézier curves, B-splines and NURBS in drawing software, fonts, surfaces"}
+      - {ref: "Bensid figure 6.2", chapter: 08_nurbs, title: "Modélisation d'objets en 3D grâce aux surfaces de Bézier et NURBS"}
+      - {ref: "Bensid figure 6.3", chapter: 08_nurbs, title: "Modélisation du corps humain grâce aux surfaces de Bézier et NURBS"}
+      - {ref: "Bensid bibliographie", chapter: null, title: "Bibliographie [1]-[19]", reason: "bibliography; the references the course uses are cited where they are used"}
+      - {ref: "Bensid résumé", chapter: null, title: "Résumé and mots clés", reason: "abstract repeating the thesis' plan"}
