@@ -48,18 +48,24 @@ def _points(n, exact, seed):
     return pts if exact else [[float(x), float(y)] for x, y in pts]
 
 
+def _casteljau(n, exact):
+    return lambda: W.casteljau_explorer(_points(n, exact, n))
+
+
+def _deboor(n, exact):
+    return lambda: W.deboor_explorer(_points(n, exact, 100 + n), bspline.clamped_knots(n, 3), 3)
+
+
 def cases():
+    """(name, explorer factory, t range or None for the B-spline domain)."""
     yield "de Casteljau, Bensid ex. 2.2 (exact)", lambda: W.casteljau_explorer(), (0.0, 1.0)
     for n in (6, 10):
         for exact in (True, False):
-            kind = "exact" if exact else "float"
-            yield f"de Casteljau, {n} points ({kind})", (lambda n=n, exact=exact: W.casteljau_explorer(_points(n, exact, n))), (0.0, 1.0)
+            yield f"de Casteljau, {n} points ({'exact' if exact else 'float'})", _casteljau(n, exact), (0.0, 1.0)
     yield "de Boor, Bensid ex. 6.2 cubic (exact)", lambda: W.deboor_explorer(), None
     for n in (6, 10):
         for exact in (True, False):
-            kind = "exact" if exact else "float"
-            yield (f"de Boor, {n} points, degree 3 ({kind})",
-                   (lambda n=n, exact=exact: W.deboor_explorer(_points(n, exact, 100 + n), bspline.clamped_knots(n, 3), 3)), None)
+            yield f"de Boor, {n} points, degree 3 ({'exact' if exact else 'float'})", _deboor(n, exact), None
 
 
 def measure(make, t_range, frames):
@@ -101,8 +107,9 @@ def main(argv=None):
     ap.add_argument("--frames", type=int, default=60, help="frames per case (default 60)")
     args = ap.parse_args(argv)
     load = os.getloadavg() if hasattr(os, "getloadavg") else (float("nan"),) * 3
+    width, height = W.Explorer.figsize
     print(f"explorer frame times, {args.frames} frames per case, {os.cpu_count()} CPUs, load average "
-          f"{load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f}; figure {W.Explorer.figsize[0]}x{W.Explorer.figsize[1]} in at 100 dpi, "
+          f"{load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f}; figure {width}x{height} in at 100 dpi, "
           f"{W.CURVE_SAMPLES} curve samples")
     head = f"{'case':44s} {'n+1':>4s} {'frame':>7s} {'p90':>7s} {'update':>7s} {'draw':>7s} {'render':>7s} {'cpu':>7s}  (ms)"
     print(head)

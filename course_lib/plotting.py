@@ -20,7 +20,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy
 
 from . import bezier as _bezier
 from . import bspline as _bspline
@@ -312,10 +311,16 @@ def nurbs_samples(points, weights, knots, degree, num=200):
 def basis_samples(degree, knots, num=300):
     r"""All B-spline basis functions :math:`N_{0,d}, \dots, N_{m-d-1,d}` sampled on :math:`[t_0, t_m]`.
 
-    Each row is :func:`course_lib.bspline.basis_all` at one parameter (Cox–de Boor recursion, Bensid
-    définition 4.1); the parameters are ``num`` equally spaced values and every distinct knot, so
-    the kinks show. Outside the domain :math:`[t_d, t_{m-d}]` the sum of the rows is below 1 (Bensid
-    §4.3.4 holds on the domain only).
+    Each :math:`N_{i,d}` depends on the knots :math:`t_i, \dots, t_{i+d+1}` only (Cox–de Boor recursion,
+    Bensid définition 4.1). Padding the knot vector with :math:`d` more copies of :math:`t_0` and of
+    :math:`t_m` therefore keeps every :math:`N_{i,d}` (as the function of index :math:`i + d`) and makes
+    the domain of the padded knots the whole of :math:`[t_0, t_m]`; evaluating the padded B-spline whose
+    control points are the unit vectors (:func:`course_lib.bspline.evaluate`, vectorized) gives all the
+    functions at all parameters at once. At the knots themselves, and when the padded vector has no
+    domain (all knots equal), the rows are :func:`course_lib.bspline.basis_all`, whose convention at the
+    right end of the domain is the reference. The parameters are ``num`` equally spaced values and every
+    distinct knot, so the kinks show. Outside the domain :math:`[t_d, t_{m-d}]` the sum of a row is below
+    1 (Bensid §4.3.4 holds on the domain only).
 
     Parameters
     ----------
@@ -331,7 +336,7 @@ def basis_samples(degree, knots, num=300):
     Raises
     ------
     TypeError, ValueError
-        Bad degree or knots (as :func:`course_lib.bspline.validate_knots`).
+        Bad degree or knots (as :func:`course_lib.bspline.validate_knots`), fewer than d + 2 knots.
 
     Examples
     --------
@@ -340,10 +345,21 @@ def basis_samples(degree, knots, num=300):
     ([0.0, 1.0, 2.0], [[0.0], [1.0], [0.0]])
     """
     U = to_float(_bspline.validate_knots(knots))
-    as_count(degree, "degree")
+    d = as_count(degree, "degree")
+    count = len(U) - d - 1
+    if count < 1:
+        raise ValueError(f"Degree {d} needs at least degree + 2 = {d + 2} knots for one basis function; got {len(U)} knots.")
     ts = np.unique(np.concatenate([np.linspace(U[0], U[-1], _num(num)), U]))
-    values = np.array([_bspline.basis_all(degree, U, float(t)) for t in ts], dtype=float)
-    return ts, values.reshape(len(ts), -1)
+    padded = np.concatenate([np.full(d, U[0]), U, np.full(d, U[-1])])
+    try:
+        values = _bspline.evaluate(np.eye(len(padded) - d - 1), padded, d, ts)[:, d : d + count]
+        # At the knots themselves the conventions can differ (the padded spline takes the left limit at
+        # t_m, basis_all at the end t_{m-d} of the domain): take those rows from basis_all.
+        for k in np.nonzero(np.isin(ts, U))[0]:
+            values[k] = np.asarray(_bspline.basis_all(d, U, float(ts[k])), dtype=float)
+    except ValueError:
+        values = np.array([_bspline.basis_all(d, U, float(t)) for t in ts], dtype=float)
+    return ts, np.asarray(values, dtype=float).reshape(len(ts), count)
 
 
 def hull_polygon(points):

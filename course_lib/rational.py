@@ -117,7 +117,9 @@ def _tidy_value(v):
     if not isinstance(v, sympy.Basic) or isinstance(v, sympy.Rational):
         return v
     if v.free_symbols:
-        return sympy.cancel(v)
+        # one symbol (typically t): cancel to p/q in lowest terms; several symbols: one fraction
+        # without the gcd, which would be slow
+        return sympy.cancel(v) if len(v.free_symbols) == 1 else sympy.together(v)
     if _simple_algebraic(v):
         # rationalise denominators and collect: sqrt(2)/(1 + sqrt(2)) -> 2 - sqrt(2)
         if any(p.exp.is_negative and not p.base.is_Rational for p in v.atoms(sympy.Pow)):
@@ -131,7 +133,8 @@ def _tidy_value(v):
 
 def _tidy(a):
     """Tidy the entries of an exact result: rationals are left alone, expressions in square roots of
-    rationals get rational denominators, symbolic entries become one fraction; other exact values
+    rationals get rational denominators, symbolic entries become one fraction (in lowest terms when
+    they contain a single symbol); other exact values
     (nested radicals, trigonometric values) are kept as computed. Float results are unchanged."""
     if isinstance(a, np.ndarray):
         if a.dtype != object:
@@ -812,7 +815,7 @@ def _derivatives(P, w, t, r, exact):
         if j > n:
             hder.append(_zeros(d + 1, exact))
             continue
-        hder.append(_casteljau_top(D, t) * factor)
+        hder.append(_tidy(_casteljau_top(D, t) * factor))
         D = D[1:] - D[:-1]
         factor *= n - j
     w0 = hder[0][d]
@@ -826,7 +829,8 @@ def _derivatives(P, w, t, r, exact):
         acc = hder[k][:d]
         for j in range(1, k + 1):
             acc = acc - out[k - j] * (math.comb(k, j) * hder[j][d])
-        out.append(acc / w0)
+        # tidy each order before the next uses it, so that symbolic results stay compact
+        out.append(_tidy(acc / w0))
     return out
 
 

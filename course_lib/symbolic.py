@@ -42,6 +42,7 @@ __all__ = [
     "Table",
     "all_derivations",
     "TOPICS",
+    "EXAMPLE_4_1_KNOTS",
     "bernstein_expr",
     "t",
     "n",
@@ -120,20 +121,40 @@ def _cancel_bases(e):
 
 
 def _stage_powsimp(e):
+    """Combine powers of the same base (before expanding), then expand."""
     return sympy.expand(sympy.powsimp(e, combine="exp"))
 
 
+def _stage_expand_powsimp(e):
+    """Expand, combine powers of the same base, expand again."""
+    return sympy.expand(sympy.powsimp(sympy.expand(e), combine="exp"))
+
+
 def _stage_bases(e):
-    return sympy.cancel(_cancel_bases(sympy.powsimp(e, force=True)))
+    """Combine powers with the same exponent and cancel their bases (``(1-t)^n (1 + t/(1-t))^n -> 1``)."""
+    return _stage_expand_powsimp(_cancel_bases(sympy.powsimp(e, force=True)))
 
 
-def _stage_simplify(e):
-    if sympy.count_ops(e) > 4000:
-        return e
-    return sympy.simplify(e)
+def _needs_simplify(e) -> bool:
+    """True when the cheaper stages cannot be conclusive: absolute values, trigonometric, exponential
+    or logarithmic functions, or roots (non-integer rational exponents)."""
+    if e.has(sympy.Abs, sympy.sign, sympy.Piecewise, sympy.exp, sympy.log, sympy.sin, sympy.cos, sympy.tan):
+        return True
+    return any(p.exp.is_Rational and not p.exp.is_Integer for p in e.atoms(sympy.Pow))
 
 
-_STAGES = (sympy.cancel, _stage_bases, sympy.combsimp, _stage_simplify)
+def _reductions(e):
+    """Candidate reductions of e, cheapest first (generated lazily)."""
+    yield sympy.expand(e)
+    for start in (_stage_powsimp(e), _stage_expand_powsimp(e)):
+        yield start
+        b = _stage_bases(start)
+        yield b
+        c = sympy.combsimp(b)
+        yield c
+        yield sympy.cancel(_stage_expand_powsimp(c))
+    if _needs_simplify(e) and sympy.count_ops(e) <= 4000:
+        yield sympy.simplify(e)
 
 
 def _is_zero(e) -> bool:
@@ -152,15 +173,7 @@ def _is_zero(e) -> bool:
             except (NotImplementedError, sympy.polys.polyerrors.PolynomialError):
                 pass
         return sympy.simplify(e) == 0
-    cur = sympy.expand(e)
-    if cur == 0:
-        return True
-    cur = _stage_powsimp(e)
-    for stage in _STAGES:
-        cur = stage(cur)
-        if cur == 0:
-            return True
-    return False
+    return any(r == 0 for r in _reductions(e))
 
 
 def _is_nonzero(e) -> bool:
@@ -946,8 +959,8 @@ def bernstein_maximum(at=None):
     pos = sympy.Symbol("n", integer=True, positive=True)
     b = sympy.Symbol("b", nonnegative=True)
     a = sympy.Symbol("a", nonnegative=True)
-    end0 = sympy.diff(bernstein_expr(0, pos), t).subs(1 - t, b)
-    endn = sympy.diff(bernstein_expr(pos, pos), t).subs(t, a)
+    end0 = sympy.powsimp(sympy.diff(bernstein_expr(0, pos), t).subs(1 - t, b), combine="exp")
+    endn = sympy.powsimp(sympy.diff(bernstein_expr(pos, pos), t).subs(t, a), combine="exp")
     steps = [
         ("$B_k^n$ with $n = k + m$, $k, m \\ge 1$", B),
         ("First derivative", d1),
@@ -1988,8 +2001,10 @@ def rational_reparametrization(new_weights=None, degrees=_DEFAULT_DEGREES):
         v = list(new_weights(w, b))
         if len(v) != d + 1:
             raise ValueError(f"new_weights must return {d + 1} weights for degree {d}; got {len(v)}.")
-        # B_k^n(t(u)) s^n, a polynomial in u and b, and its closed form binom(n, k) (bu)^k (1-u)^(n-k)
-        scaled = [sympy.Poly(sympy.cancel(bernstein_expr(k, d, tu) * s**d), *gens) for k in range(d + 1)]
+        # B_k^n(t(u)) s^n with t = N/s, 1 - t = (s - N)/s: binom(n, k) N^k (s - N)^(n-k), a polynomial in u
+        # and b, compared with its closed form binom(n, k) (bu)^k (1-u)^(n-k)
+        Np, Sp = sympy.Poly(b * u, *gens), sympy.Poly(s, *gens)
+        scaled = [Np**k * (Sp - Np) ** (d - k) * math.comb(d, k) for k in range(d + 1)]
         res = [(scaled[k] - sympy.Poly(math.comb(d, k) * (b * u) ** k * (1 - u) ** (d - k), *gens)).as_expr() for k in range(d + 1)]
         new_basis = [_bpoly(k, d, gens, u) for k in range(d + 1)]
         # denominator sum v_k B_k(u) against s^n sum w_k B_k(t(u)); numerator likewise with x_k
@@ -2385,6 +2400,8 @@ def cubic_circle_error(lam=None):
     mid = bez.de_casteljau([[1, 0], [1, L], [L, 1], [0, 1]], Rational(1, 2))
     solved = sympy.solve(sympy.Eq(mid[0], sympy.sqrt(2) / 2), L)
     value = bez.cubic_circle_lambda() if lam is None else _expr(lam, "lam")
+    if not value.is_number or value.is_real is False:
+        raise TypeError(f"lam must be a real number (exact or a sympy constant expression); got {value}.")
     x, y = bez.de_casteljau([[1, 0], [1, value], [value, 1], [0, 1]], t)
     f = sympy.expand(x**2 + y**2 - 1)
     closed = 8 * (3 - 2 * sympy.sqrt(2)) ** 2 * t**2 * (1 - t) ** 2 * (t - Rational(1, 2)) ** 2
@@ -2415,10 +2432,9 @@ def cubic_circle_error(lam=None):
         ("Fourth quadrant: image of the first under $S_3(x, y) = (x, -y)$", sympy.Tuple(*[sympy.Tuple(*p) for p in s3])),
     ]
     check = _all(
-        _eq(mid[0] - (4 + 3 * L) / 8),
-        _eq(mid[1] - (4 + 3 * L) / 8),
-        _eq(mid[0].subs(L, value) - sympy.sqrt(2) / 2),
-        _eq(value - 4 * (sympy.sqrt(2) - 1) / 3),
+        _eq(sympy.Matrix(list(mid)), sympy.Matrix([(4 + 3 * L) / 8, (4 + 3 * L) / 8])),
+        _eq(mid[0].subs(L, value), sympy.sqrt(2) / 2),
+        _eq(value, 4 * (sympy.sqrt(2) - 1) / 3),
         _eq(f - sympy.expand(closed)),
         _eq(df.subs(t, t_star)),
         sympy.Lt(sympy.diff(f, t, 2).subs(t, t_star), 0),
@@ -2743,8 +2759,14 @@ def boehm_knot_insertion(alpha=None, inserted=(2, 1, Rational(1, 2))):
     b = _points("b", 4)
     conditions = []
     shown = []
+    if isinstance(inserted, (str, bytes)) or not hasattr(inserted, "__iter__"):
+        raise TypeError(f"inserted must be a sequence of exact numbers; got {inserted!r}.")
     for th in inserted:
-        th = sympy.sympify(th)
+        th = _expr(th, "inserted knot")
+        if not th.is_Rational:
+            raise TypeError(f"Inserted knots must be exact rational numbers; got {th}.")
+        if not U[d] <= th <= U[len(U) - 1 - d]:
+            raise ValueError(f"An inserted knot must lie in the domain [t_{d}, t_{len(U) - 1 - d}] = [{U[d]}, {U[len(U) - 1 - d]}]; got {th}.")
         if alpha is None:
             newP, newU = bsp.insert_knot(b, list(U), d, th)
             newP, newU = list(newP), tuple(newU)

@@ -140,6 +140,21 @@ def _decimal(value, step):
     return Q(round(float(value), _digits(step)))
 
 
+def _within_half_step(current, value, step, log=False):
+    """True when a slider's new value is the state's value rounded to the slider grid."""
+    if current is None or isinstance(current, np.ndarray):
+        return False
+    try:
+        c, v = float(current), float(value)
+    except TypeError:  # pragma: no cover - symbolic state
+        return False
+    if log:
+        if c <= 0 or v <= 0:
+            return False
+        c, v = math.log10(c), math.log10(v)
+    return abs(c - v) <= step / 2 + 1e-12
+
+
 def _param(value, name):
     """A parameter of an explorer: a float is read as the decimal it shows (0.3 -> 3/10), like a slider."""
     v = as_scalar(value, name)
@@ -227,7 +242,8 @@ def _table(rows, header=None, caption=None):
     if caption:
         out.append(f'<caption style="text-align:left;font-family:sans-serif">{caption}</caption>')
     if header:
-        out.append("<tr>" + "".join(f'<th style="padding:2px 6px;border-bottom:1px solid #999">{h}</th>' for h in header) + "</tr>")
+        cells = "".join(f'<th style="padding:2px 6px;border-bottom:1px solid #999">{h}</th>' for h in header)
+        out.append(f"<tr>{cells}</tr>")
     for row in rows:
         out.append("<tr>" + "".join(f'<td style="padding:2px 6px;vertical-align:top">{c}</td>' for c in row) + "</tr>")
     out.append("</table>")
@@ -421,7 +437,9 @@ class Explorer:
         """
         unknown = sorted(set(changes) - set(self._state))
         if unknown:
-            raise TypeError(f"{type(self).__name__}.update() got unknown state entries {unknown}; known: {sorted(self._state)}.")
+            raise TypeError(
+                f"{type(self).__name__}.update() got unknown state entries {unknown}; known: {sorted(self._state)}."
+            )
         new = dict(self._state)
         for k, v in changes.items():
             new[k] = self._normalize(k, v, {**new, **changes})
@@ -549,10 +567,10 @@ class Explorer:
         if self._quiet:
             return
         current = self._state.get(name)
-        exact = _decimal(value, step)
-        if current is not None and not isinstance(current, np.ndarray) and _is_exact_value(current) and current == exact:
+        if _within_half_step(current, value, step):
+            # the front end snapping a value that is not on the slider's grid, not a user's move
             return
-        self._from_control(**{name: exact})
+        self._from_control(**{name: _decimal(value, step)})
 
     def _int_slider(self, name, lo, hi, description, cls=None):
         import ipywidgets as W
@@ -613,20 +631,20 @@ class Explorer:
 
     # -- views --------------------------------------------------------------------------------
 
-    def _add_grid(self, ax):
+    def _add_grid(self, ax, label=""):
         from matplotlib.collections import LineCollection
 
         grid = LineCollection([], **_plotting.style("grid"))
         ax.add_collection(grid)
-        self._grids[ax] = [grid, None]
+        self._grids[ax] = [grid, None, label]
 
     def _set_legend(self, items):
         self._legend_items = items
         self._update_legend()
 
     def _update_legend(self):
-        steps = sorted({g[1] for g in self._grids.values() if g[1] is not None})
-        grid = f" &nbsp; <span style='color:#999'>grid step {', '.join(f'{v:g}' for v in steps)}</span>" if steps else ""
+        steps = [f"{g[1]:g}" + (f" ({g[2]})" if g[2] else "") for g in self._grids.values() if g[1] is not None]
+        grid = f" &nbsp; <span style='color:#999'>grid step {', '.join(steps)}</span>" if steps else ""
         self.legend.value = _legend(getattr(self, "_legend_items", [])).replace("</div>", grid + "</div>")
 
     def _set_view(self, ax, xlim, ylim):
@@ -883,8 +901,8 @@ class CasteljauExplorer(_PointsMixin, Explorer):
         A["point"], = ax.plot([], [], **_plotting.style("point"))
         pal = _plotting.PALETTE
         self._set_legend([("curve on [0, 1]", pal["blue"], False), ("extension", pal["blue"], True),
-                                     ("control polygon (drag the points)", pal["grey"], True),
-                                     ("construction levels", pal["sky"], False), ("C(t)", pal["vermillion"], False)])
+                          ("control polygon (drag the points)", pal["grey"], True),
+                          ("construction levels", pal["sky"], False), ("C(t)", pal["vermillion"], False)])
         lo, hi = self.t_range
         self._slider("t", lo, hi, 0.01, "t", cls="explorer-main-slider")
         self._play()
@@ -945,7 +963,8 @@ class CasteljauExplorer(_PointsMixin, Explorer):
         for r, lv in enumerate(d["levels"][: level + 1]):
             rows.append([f"r={r}", " ".join(_esc(_text(p, exact)) for p in lv)])
         head = (f"<div style='font-family:sans-serif'>t = {_esc(_text(s['t'], _is_exact_value(s['t'])))}<br>"
-                f"<b>C(t) = <span class='explorer-point'>{_esc(_text(d['point'], exact))}</span></b>{_esc(_approx(d['point'], exact))}"
+                f"<b>C(t) = <span class='explorer-point'>{_esc(_text(d['point'], exact))}</span></b>"
+                f"{_esc(_approx(d['point'], exact))}"
                 f"{'' if level == n else ' (shown at level ' + str(n) + ')'}</div>")
         self.readout.value = head + _table(rows, caption="levels b<sub>i</sub><sup>r</sup>(t)")
 
@@ -1073,7 +1092,7 @@ class SubdivisionExplorer(_PointsMixin, Explorer):
                                        edgecolors="black", linewidths=0.5, zorder=7)
         A["split"], = ax.plot([], [], **_plotting.style("point"))
         self._set_legend([("curve", pal["blue"], False), ("control polygon (drag)", pal["grey"], True),
-                                     ("left part [0, τ]", pal["orange"], False), ("right part [τ, 1]", pal["sky"], False)])
+                          ("left part [0, τ]", pal["orange"], False), ("right part [τ, 1]", pal["sky"], False)])
         self._slider("tau", 0.0, 1.0, 0.01, "τ", cls="explorer-main-slider")
         self._play()
         self._int_slider("depth", 0, self.max_depth, "depth")
@@ -1220,7 +1239,7 @@ class ElevationExplorer(_PointsMixin, Explorer):
         self._polygon_artist(ax)
         A["elevated"], = ax.plot([], [], **_plotting.style("new_polygon"))
         self._set_legend([("curve", pal["blue"], False), ("control polygon (drag)", pal["grey"], True),
-                                     ("elevated polygon", pal["green"], False)])
+                          ("elevated polygon", pal["green"], False)])
         self._int_slider("times", 0, self.max_times, "elevations", cls="explorer-main-slider")
         self._play(steps=self.max_times)
         self._checkbox("snap", "snap to grid")
@@ -1406,9 +1425,9 @@ class DerivativeExplorer(_PointsMixin, Explorer):
 
         self.fig.subplots_adjust(0.01, 0.01, 0.99, 0.93, wspace=0.04)
         ax, hx = self.ax, self.hax = self.fig.subplots(1, 2)
-        for a in (ax, hx):
+        for a, label in ((ax, "curve"), (hx, "hodograph")):
             _geometry_axes(a)
-            self._add_grid(a)
+            self._add_grid(a, label)
         A, pal = self.artists, _plotting.PALETTE
         A["comb"] = ax.add_collection(LineCollection([], **_plotting.style("comb")))
         A["comb_envelope"], = ax.plot([], [], **_plotting.style("comb_envelope"))
@@ -1424,8 +1443,8 @@ class DerivativeExplorer(_PointsMixin, Explorer):
         A["velocity"] = hx.annotate("", xy=(0, 0), xytext=(0, 0),
                                     arrowprops=dict(arrowstyle="-|>", color=pal["vermillion"], lw=2, shrinkA=0, shrinkB=0))
         self._set_legend([("curve / hodograph", pal["blue"], False), ("control polygons (drag left)", pal["grey"], True),
-                                     ("tangent C'(t)/n and C'(t)", pal["vermillion"], False),
-                                     ("curvature comb", pal["purple"], False)])
+                          ("tangent C'(t)/n and C'(t)", pal["vermillion"], False),
+                          ("curvature comb", pal["purple"], False)])
         self._slider("t", 0.0, 1.0, 0.01, "t", cls="explorer-main-slider")
         self._play()
         self._checkbox("comb", "curvature comb")
@@ -1433,7 +1452,8 @@ class DerivativeExplorer(_PointsMixin, Explorer):
 
         cs = W.FloatLogSlider(value=1.0, base=10, min=-1, max=1, step=0.05, description="comb size",
                               layout=W.Layout(width="300px"))
-        cs.observe(lambda ch: self._from_control(comb_scale=float(ch["new"])), "value")
+        cs.observe(lambda ch: None if _within_half_step(self._state["comb_scale"], ch["new"], cs.step, log=True)
+                   else self._from_control(comb_scale=float(ch["new"])), "value")
         self.controls["comb_scale"] = cs
         self._checkbox("snap", "snap to grid")
 
@@ -1489,7 +1509,8 @@ class DerivativeExplorer(_PointsMixin, Explorer):
         kind = "rational" if s["weights"] is not None else "polynomial"
         self.readout.value = (
             f"<div style='font-family:sans-serif;font-size:13px'>{kind} curve of degree {d['degree']}, "
-            f"t = {_esc(_text(s['t']))}<br>C(t) = <b class='explorer-point'>{_esc(_text(d['point'], exact))}</b>{_esc(_approx(d['point'], exact))}"
+            f"t = {_esc(_text(s['t']))}<br>C(t) = <b class='explorer-point'>{_esc(_text(d['point'], exact))}</b>"
+            f"{_esc(_approx(d['point'], exact))}"
             f"<br>C'(t) = <b>{_esc(_text(d['velocity'], exact))}</b> (drawn as C'(t)/{n} on the curve)"
             f"<br>κ(t) = {_esc(ktext)}</div>"
         )
@@ -1616,7 +1637,7 @@ class WeightsExplorer(_PointsMixin, Explorer):
         self._polygon_artist(ax)
         A["shoulder"], = ax.plot([], [], **_plotting.style("point", ms=7))
         self._set_legend([("rational curve", pal["blue"], False), ("control polygon (drag)", pal["grey"], True),
-                                     ("unit circle", pal["grey"], True), ("C(1/2)", pal["vermillion"], False)])
+                          ("unit circle", pal["grey"], True), ("C(1/2)", pal["vermillion"], False)])
         import ipywidgets as W
 
         self.weight_box = W.VBox([])
@@ -1650,8 +1671,8 @@ class WeightsExplorer(_PointsMixin, Explorer):
         if self._quiet:
             return
         w = self._state["weights"]
-        if abs(float(w[i]) - float(value)) <= 1e-12 * max(1.0, abs(float(value))):
-            return
+        if _within_half_step(w[i], value, self._weight_sliders[i].step, log=True):
+            return  # the front end rounding the weight to the slider grid
         new = to_float(w).copy()
         new[i] = float(value)
         self._from_control(weights=new)
@@ -1880,7 +1901,7 @@ class BasisExplorer(Explorer):
         A["knots"], = kx.plot([], [], **_plotting.style("knot"))
         A["knot_selected"], = kx.plot([], [], marker="o", ms=14, mfc="none", mec=pal["vermillion"], mew=2, ls="")
         self._set_legend([("N_i,d", pal["blue"], False), ("selected N_i,d", pal["vermillion"], False),
-                                     ("sum", pal["black"], True), ("support of the selected one", pal["yellow"], False)])
+                          ("sum", pal["black"], True), ("support of the selected one", pal["yellow"], False)])
         import ipywidgets as W
 
         U = self._state["knots"]
@@ -2202,8 +2223,8 @@ class DeBoorExplorer(_SplineMixin, Explorer):
         A["level_points"] = ax.scatter(np.zeros(0), np.zeros(0), s=28, zorder=7, edgecolors="black", linewidths=0.5)
         A["point"], = ax.plot([], [], **_plotting.style("point"))
         self._set_legend([("B-spline curve", pal["blue"], False), ("control polygon (drag)", pal["grey"], True),
-                                     ("active points b_r-d..b_r", pal["orange"], False), ("levels", pal["sky"], False),
-                                     ("B(t)", pal["vermillion"], False)])
+                          ("active points b_r-d..b_r", pal["orange"], False), ("levels", pal["sky"], False),
+                          ("B(t)", pal["vermillion"], False)])
         a, b = (float(v) for v in _bspline.domain(self._state["knots"], self._state["degree"]))
         self._slider("t", a, b, self._domain_slider_step(), "t", cls="explorer-main-slider")
         self._play()
@@ -2266,7 +2287,8 @@ class DeBoorExplorer(_SplineMixin, Explorer):
         head = (
             f"<div style='font-family:sans-serif;font-size:13px'>t = {_esc(_text(s['t']))} ∈ [t<sub>{r}</sub>, "
             f"t<sub>{r + 1}</sub>) = [{_esc(_text(U[r]))}, {_esc(_text(U[r + 1]))}), r = {r}<br>"
-            f"B(t) = b<sub>{r}</sub><sup>{dg}</sup> = <b class='explorer-point'>{_esc(_text(tab.point, exact))}</b>{_esc(_approx(tab.point, exact))}</div>"
+            f"B(t) = b<sub>{r}</sub><sup>{dg}</sup> = <b class='explorer-point'>{_esc(_text(tab.point, exact))}</b>"
+            f"{_esc(_approx(tab.point, exact))}</div>"
         )
         return head + _table(rows, header=[""] + [f"i={i}" for i in cols],
                              caption="α<sub>i</sub><sup>j</sup> and b<sub>i</sub><sup>j</sup>")
@@ -2407,12 +2429,13 @@ class KnotInsertionExplorer(_SplineMixin, Explorer):
         A["new_curve"], = ax.plot([], [], color=pal["green"], lw=1.2, ls="--", zorder=4)
         self._polygon_artist(ax)
         A["new_polygon"], = ax.plot([], [], **_plotting.style("new_polygon"))
-        A["point"], = ax.plot([], [], **_plotting.style("point", ms=7))
+        A["point"], = ax.plot([], [], **_plotting.style("point", ms=7, color=pal["black"]))
         A["on_curve"], = ax.plot([], [], **_plotting.style("highlight"))
         self._set_legend([("curve (before and after)", pal["blue"], False),
-                                     ("control polygon (drag)", pal["grey"], True),
-                                     ("polygon after insertion", pal["green"], False),
-                                     ("control point on the curve", pal["vermillion"], False)])
+                          ("control polygon (drag)", pal["grey"], True),
+                          ("polygon after insertion", pal["green"], False),
+                          ("B(u)", pal["black"], False),
+                          ("control point on the curve (star)", pal["vermillion"], False)])
         import ipywidgets as W
 
         a, b = (float(v) for v in _bspline.domain(self._state["knots"], self._state["degree"]))
@@ -2488,7 +2511,7 @@ class KnotInsertionExplorer(_SplineMixin, Explorer):
             note = (f"<br><span class='explorer-on-curve' style='color:#D55E00'>u has multiplicity {p_after} ≥ d = "
                     f"{s['degree']}: b̂<sub>{k}</sub> = B(u) lies on the curve.</span>")
         self.readout.value = (
-            f"<div style='font-family:sans-serif;font-size:13px'>insert u = {_esc(_text(s['value']))} "
+            f"<div style='font-family:sans-serif;font-size:13px'>insert u = {_esc(_text(s['value']))}, "
             f"{d['times_used']} time(s); B(u) = <b class='explorer-point'>{_esc(_text(d['point'], exact))}</b>"
             f"{_esc(_approx(d['point'], exact))}{note}<br>"
             f"new knots ({_esc(', '.join(_text(v) for v in U))})</div>"
@@ -2631,7 +2654,7 @@ class NurbsExplorer(_PointsMixin, Explorer):
         self._polygon_artist(ax)
         A["point"], = ax.plot([], [], **_plotting.style("point"))
         self._set_legend([("NURBS curve", pal["blue"], False), ("control polygon (drag)", pal["grey"], True),
-                                     ("unit circle", pal["grey"], True), ("B(t)", pal["vermillion"], False)])
+                          ("unit circle", pal["grey"], True), ("B(t)", pal["vermillion"], False)])
         import ipywidgets as W
 
         self.weight_box = W.VBox([])
@@ -2662,8 +2685,8 @@ class NurbsExplorer(_PointsMixin, Explorer):
         if self._quiet:
             return
         w = self._state["weights"]
-        if abs(float(w[i]) - float(value)) < 0.005:
-            return
+        if _within_half_step(w[i], value, self._weight_sliders[i].step):
+            return  # the front end rounding the weight to the slider grid
         if is_exact_array(w):
             new = w.copy()
             new[i] = _decimal(value, 0.01)
@@ -2705,7 +2728,8 @@ class NurbsExplorer(_PointsMixin, Explorer):
                 for i, (v, p) in enumerate(zip(s["weights"], s["points"]))]
         self.readout.value = (
             f"<div style='font-family:sans-serif;font-size:13px'>t = {_esc(_text(s['t']))}: "
-            f"B(t) = <b class='explorer-point'>{_esc(_text(pt, exact))}</b>{_esc(_approx(pt, exact))}, x² + y² = {_esc(_text(radius2, exact))}<br>"
+            f"B(t) = <b class='explorer-point'>{_esc(_text(pt, exact))}</b>{_esc(_approx(pt, exact))}, "
+            f"x² + y² = {_esc(_text(radius2, exact))}<br>"
             f"knots ({_esc(', '.join(_text(v) for v in s['knots']))}), degree {s['degree']}</div>"
             + _table(rows, header=["", "weight", "point"])
         )

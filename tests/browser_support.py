@@ -155,7 +155,8 @@ class JupyterLab:
             JUPYTER_PLATFORM_DIRS="1",
         )
         env.pop("MPLBACKEND", None)
-        config = {"LabApp": {"news_url": None, "check_for_updates_class": "jupyterlab.handlers.announcements.NeverCheckForUpdate"}}
+        never = "jupyterlab.handlers.announcements.NeverCheckForUpdate"
+        config = {"LabApp": {"news_url": None, "check_for_updates_class": never}}
         (self.work_dir / "config" / "jupyter_server_config.json").write_text(json.dumps(config), encoding="utf-8")
         for rel, value in LAB_SETTINGS.items():
             path = self.work_dir / "settings" / rel
@@ -324,7 +325,8 @@ OUTPUT_PROBLEMS = """
   w.node.querySelectorAll('.jp-OutputArea-output').forEach((el) => {
     const mime = el.getAttribute('data-mime-type') || '';
     const text = el.textContent || '';
-    if (mime === 'application/vnd.jupyter.stderr' || /Error displaying widget|Failed to load model class|Traceback \\(most recent/.test(text)) {
+    const bad = /Error displaying widget|Failed to load model class|Traceback \\(most recent/.test(text);
+    if (mime === 'application/vnd.jupyter.stderr' || bad) {
       problems.push(text.slice(0, 2000));
     }
   });

@@ -45,7 +45,8 @@ def chromium():
     path = B.find_chromium() or B.try_install_chromium()
     problem = None
     if path is None:
-        problem = f"Chromium is not installed (looked for {', '.join(B.CHROMIUM_CANDIDATES)}); install it with: {B.INSTALL_HINT}"
+        problem = (f"Chromium is not installed (looked for {', '.join(B.CHROMIUM_CANDIDATES)}); "
+                   f"install it with: {B.INSTALL_HINT}")
     else:
         try:
             import playwright.sync_api  # noqa: F401
@@ -221,6 +222,7 @@ def _check_rendered(session):
         colours = B.distinct_colours(img)
         assert colours > 20, f"{e['kind']}: the canvas looks blank ({colours} colours)"
         session.shot(e, "0-initial")
+        session.root(e).screenshot(path=str(_artifact(f"{session.name}-{e['kind']}-widget.png")))
 
 
 def _wait_change(session, explorer, before_text, before_img, what, timeout=30):

@@ -119,6 +119,19 @@ def test_basis_samples_partition_of_unity_on_the_domain_only():
             assert N[k, i] == pytest.approx(float(bspline.basis(i, 2, EX51[1], float(ts[k]))), abs=1e-12)
 
 
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 4), st.lists(st.integers(0, 6), min_size=2, max_size=10))
+def test_basis_samples_equal_basis_all_everywhere(degree, knots):
+    knots = sorted(knots)
+    if len(knots) < degree + 2:
+        with pytest.raises(ValueError, match="at least degree"):
+            plotting.basis_samples(degree, knots, num=5)
+        return
+    ts, N = plotting.basis_samples(degree, knots, num=17)
+    want = np.array([[float(v) for v in bspline.basis_all(degree, knots, Q(float(t)))] for t in ts])
+    np.testing.assert_allclose(N, want, atol=1e-12)
+
+
 def test_basis_samples_reject_bad_knots():
     with pytest.raises(ValueError, match="non-decreasing"):
         plotting.basis_samples(1, [0, 2, 1])

@@ -495,3 +495,21 @@ def test_demo_notebook_executes_headless():
     assert not [o for o in outputs if o.output_type == "error" or o.get("name") == "stderr"]
     views = [o for o in outputs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
     assert len(views) == 9
+
+
+def test_slider_grid_rounding_from_the_front_end_keeps_exact_values():
+    """A front end snaps a value that is not on the slider grid and sends it back: not a user's move."""
+    e = W.weights_explorer()
+    e.controls["weights"][2].value = 10 ** (round(np.log10(2) / 0.005) * 0.005)
+    assert list(e.weights) == [1, 1, 2] and e.weights.dtype == object
+    e.controls["weights"][2].value = 2.5
+    assert e.weights[2] == 2.5
+    n = W.nurbs_explorer("nine")
+    n.controls["weights"][1].value = 0.71
+    assert n.weights[1] == sympy.sqrt(2) / 2
+    assert "x² + y² = 1" in n.readout.value
+    c = W.casteljau_explorer(t=Q("1/3"))
+    c.controls["t"].value = 0.33
+    assert c.t == Q("1/3")
+    c.controls["t"].value = 0.4
+    assert c.t == Q("2/5")

@@ -1069,6 +1069,53 @@ def _fill_workdir(work: pathlib.Path, sub: Submission, info: NotebookInfo, setti
             shutil.copyfile(path, target)
 
 
+def _feedback_exporter_class(html_exporter):
+    """nbgrader's feedback exporter, faster for a batch of the same notebook.
+
+    Highlighted code and rendered Markdown are cached across submissions (most cells are the
+    course's own and identical), and the accessibility pass of ``HTMLExporter`` over the whole page
+    (alternative texts, tab stops: one BeautifulSoup parse of a large page) is left out. Should
+    nbconvert's internals differ, the ordinary ``HTMLExporter`` path is used.
+    """
+    from jinja2 import pass_context
+    from nbconvert.exporters import TemplateExporter
+    from nbconvert.filters.highlight import Highlight2HTML
+    from nbconvert.filters.widgetsdatatypefilter import WidgetsDataTypeFilter
+
+    class FeedbackExporter(html_exporter):
+        _highlighted: dict = {}
+        _markdown: dict = {}
+
+        @pass_context
+        def markdown2html(self, context, source):
+            if context.get("cell", {}).get("attachments"):
+                return super().markdown2html(context, source)
+            if source not in self._markdown:
+                self._markdown[source] = super().markdown2html(context, source)
+            return self._markdown[source]
+
+        def from_notebook_node(self, nb, resources=None, **kw):
+            langinfo = nb.metadata.get("language_info", {})
+            plain = Highlight2HTML(pygments_lexer=langinfo.get("pygments_lexer", langinfo.get("name")), parent=self)
+
+            def highlight(source, language=None, metadata=None):
+                key = (source, language, (metadata or {}).get("magics_language"))
+                if key not in self._highlighted:
+                    self._highlighted[key] = plain(source, language, metadata)
+                return self._highlighted[key]
+
+            try:
+                resources = self._init_resources(resources)
+                self.register_filter("highlight_code", highlight)
+                self.register_filter("filter_data_type", WidgetsDataTypeFilter(
+                    notebook_metadata=self._nb_metadata, parent=self, resources=resources))
+            except (AttributeError, TypeError):
+                return super().from_notebook_node(nb, resources, **kw)
+            return TemplateExporter.from_notebook_node(self, nb, resources, **kw)
+
+    return FeedbackExporter
+
+
 def write_feedback(nb, info: NotebookInfo, sub: Submission, resources: dict, score: float, out: pathlib.Path):
     """Feedback HTML (nbgrader's feedback template) of the notebook without its hidden tests."""
     from nbconvert.exporters import HTMLExporter
@@ -1085,7 +1132,7 @@ def write_feedback(nb, info: NotebookInfo, sub: Submission, resources: dict, sco
         c.HTMLExporter.template_name = "feedback"
         c.HTMLExporter.extra_template_basedirs = [str(base / "templates")]
         c.HTMLExporter.extra_template_paths = [str(base / "static" / "node_modules" / "bootstrap" / "dist" / "css")]
-        exporter = _WORKER["exporter"] = HTMLExporter(config=c)
+        exporter = _WORKER["exporter"] = _feedback_exporter_class(HTMLExporter)(config=c)
     res = {"nbgrader": {"notebook": f"{sub.assignment}/{sub.notebook}", "score": score,
                         "max_score": info.max_score, "late_penalty": 0}}
     html, _ = exporter.from_notebook_node(redacted, resources=res)

@@ -100,6 +100,35 @@ def normalise_student(nb):
     return nb
 
 
+def _fast_gradebooks() -> None:
+    """Make throw-away gradebooks cheap: the alembic revision is read in-process (nbgrader would
+    start an ``alembic heads`` subprocess) and SQLite does not wait for the disk on every commit."""
+    import nbgrader
+    import nbgrader.api
+    from sqlalchemy import event
+    from sqlalchemy.engine import Engine
+
+    if getattr(nbgrader.api, "_course_fast", False):
+        return
+    from alembic.config import Config
+    from alembic.script import ScriptDirectory
+
+    cfg = Config()
+    cfg.set_main_option("script_location", os.path.join(os.path.dirname(nbgrader.__file__), "alembic"))
+    head = ScriptDirectory.from_config(cfg).get_current_head()
+    nbgrader.api.get_alembic_version = lambda: head
+
+    @event.listens_for(Engine, "connect")
+    def _sqlite_pragmas(dbapi_connection, _record):
+        if type(dbapi_connection).__module__.startswith("sqlite3"):
+            cursor = dbapi_connection.cursor()
+            cursor.execute("PRAGMA synchronous=OFF")
+            cursor.execute("PRAGMA journal_mode=MEMORY")
+            cursor.close()
+
+    nbgrader.api._course_fast = True
+
+
 def notebook_text(nb) -> str:
     """The normalised JSON text of a notebook (sorted keys, indent 1, trailing newline)."""
     return json.dumps(nb, sort_keys=True, indent=1, ensure_ascii=False) + "\n"
@@ -183,27 +212,32 @@ def tree(root: pathlib.Path, assignments) -> dict[str, pathlib.Path]:
 
 
 def compare(expected_root: pathlib.Path, actual_root: pathlib.Path, expected_names, actual_names) -> list[str]:
-    """Differences between two generated trees, one line each (empty when identical)."""
+    """Differences between two generated trees (empty when identical).
+
+    A few lines of diff per differing notebook come first, then one summary line per file
+    (``differs:``, ``missing:``, ``stale:``), so the end of the output names every file.
+    """
     expected = tree(expected_root, expected_names)
     actual = tree(actual_root, actual_names)
-    lines = []
+    details, summary = [], []
     for rel in sorted(set(expected) | set(actual)):
         if rel not in actual:
-            lines.append(f"missing: {actual_root.name}/{rel} (run python tools/make_student_notebooks.py)")
+            summary.append(f"missing: {actual_root.name}/{rel}")
         elif rel not in expected:
-            lines.append(f"stale:   {actual_root.name}/{rel} (its source is gone)")
+            summary.append(f"stale:   {actual_root.name}/{rel} (its source is gone)")
         elif not filecmp.cmp(expected[rel], actual[rel], shallow=False):
-            lines.append(f"differs: {actual_root.name}/{rel}")
+            summary.append(f"differs: {actual_root.name}/{rel}")
             try:
                 a = actual[rel].read_text(encoding="utf-8").splitlines()
                 b = expected[rel].read_text(encoding="utf-8").splitlines()
             except UnicodeDecodeError:
                 continue
-            diff = list(difflib.unified_diff(a, b, "committed", "regenerated", n=0, lineterm=""))
-            lines.extend("    " + d for d in diff[2:14])
-            if len(diff) > 14:
-                lines.append(f"    ... {len(diff) - 14} more diff lines")
-    return lines
+            diff = list(difflib.unified_diff(a, b, "committed", "regenerated", n=0, lineterm=""))[2:]
+            details.append(f"{actual_root.name}/{rel}: {sum(1 for d in diff if d[:1] in '+-')} changed line(s)")
+            details.extend("    " + (d if len(d) <= 150 else d[:147] + "...") for d in diff[:6])
+    if summary:
+        summary.append(f"{len(summary)} file(s) out of date: run python tools/make_student_notebooks.py")
+    return details + summary
 
 
 def release_folders(release: pathlib.Path) -> list[str]:
