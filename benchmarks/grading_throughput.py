@@ -89,7 +89,15 @@ def main(argv=None) -> int:
     setup = total - busy / workers
     print(f"chapter {chapter}: {len(rows)} submissions, {len(graded)} graded, {len(errors)} not graded")
     print(f"workers: {workers} on {os.cpu_count()} CPUs; per submission {busy / max(len(rows), 1):.1f} s in a worker")
-    print(f"end to end: {total:.1f} s -> {60 * len(rows) / total:.1f} submissions per minute")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(f"end to end: {total:.1f} s -> {60 * len(rows) / total:.1f} submissions per minute "
+          f"(load average {load:.1f} at the end)")
+    per = [r.get("cpu_seconds", 0.0) for r in graded]
+    if per:
+        mean = sum(per) / len(per)
+        kernel = sum(r.get("kernel_cpu_seconds", 0.0) for r in graded) / len(graded)
+        print(f"CPU time per graded submission: {mean:.2f} s ({kernel:.2f} s in the sandboxed kernel) -> at most "
+              f"{60 * workers / mean:.1f} submissions per minute with {workers} worker(s) on otherwise idle CPUs")
     print(f"grading phase (without {max(setup, 0):.1f} s of set-up): {60 * len(rows) / max(total - setup, 1e-9):.1f} "
           "submissions per minute")
     if errors:

@@ -96,9 +96,11 @@ def main(argv=None) -> int:
     if failed:
         print("NOT VERIFIED: " + ", ".join(failed))
         return 1
-    over = [r["name"] for r in rows if r["wall"] > PER_DERIVATION] or (["total"] if wall > TOTAL else [])
+    cpu_over = [r["name"] for r in rows if r["cpu"] > PER_DERIVATION] + (["total"] if cpu > TOTAL else [])
+    print("within budget in CPU time: " + ("yes" if not cpu_over else "no (" + ", ".join(cpu_over) + ")"))
+    over = [r["name"] for r in rows if r["wall"] > PER_DERIVATION] + (["total"] if wall > TOTAL else [])
     if over:
-        print("over budget (wall): " + ", ".join(over))
+        print("over budget in wall time (compare the load average): " + ", ".join(over))
         if args.strict:
             return 1
     return 0

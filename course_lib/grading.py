@@ -76,7 +76,17 @@ def is_exact(value) -> bool:
     """True when ``value`` (a number, a nested sequence or an array) holds only exact numbers.
 
     Exact numbers are ``int``, :class:`fractions.Fraction`, integer numpy values and sympy numbers or
-    expressions without floats; booleans are not numbers.
+    expressions without floats; booleans are not numbers. A sequence is exact when it is not empty
+    and every entry is exact.
+
+    Parameters
+    ----------
+    value : number, sequence or array (nested to any depth)
+
+    Returns
+    -------
+    bool
+        ``False`` for anything that is not a number, a sequence or an array.
 
     >>> from course_lib import Q
     >>> is_exact(Q([[1, 2], ["1/3", 0]])), is_exact([1, 0.5]), is_exact(3), is_exact(True)
@@ -127,6 +137,21 @@ def mismatch(actual, expected, tol=1e-9) -> str:
     """Where and how ``actual`` differs from ``expected`` (``""`` when :func:`close` is true).
 
     Meant as the message of a test: ``assert close(x, y), mismatch(x, y)``.
+
+    Parameters
+    ----------
+    actual, expected, tol
+        As for :func:`close`.
+
+    Returns
+    -------
+    str
+        The first difference found (the entry's index, both values), or ``""``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``tol`` is not a finite non-negative real number.
 
     >>> from course_lib import Q
     >>> mismatch(Q([[0, 0], [1, 2]]), Q([[0, 0], [1, 3]]))
@@ -472,6 +497,16 @@ def guard_start(watch=(), nonce="") -> None:
 def guard_check() -> None:
     """Put back every recorded object that a student cell rebound, and log it (before each test cell).
 
+    Restores module attributes, class attributes of the sympy number classes, the watched notebook
+    names, the kernel's methods, message handlers and trace function to their :func:`guard_start`
+    state, drops event callbacks registered outside the known libraries, and blanks its own cell in
+    the kernel's history.
+
+    Raises
+    ------
+    RuntimeError
+        If :func:`guard_start` has not run.
+
     >>> import math
     >>> guard_start(); real = math.sqrt; math.sqrt = lambda x: 0
     >>> guard_check(); math.sqrt is real, guard_report(display=False)["changes"]
@@ -490,6 +525,11 @@ def guard_after_hidden() -> None:
     Blanks its source in the kernel's input history (``In``, ``_ih``, ``_i``...), drops it from
     :mod:`linecache`, and undoes the global names the hidden cell created or rebound, so the student
     cells that follow cannot print the hidden test or its data. Outside IPython it does nothing.
+
+    Raises
+    ------
+    RuntimeError
+        If :func:`guard_start` has not run.
 
     >>> guard_start(); guard_after_hidden(); guard_report(display=False)["changes"]
     []
@@ -540,7 +580,14 @@ def _forget_cell(shell, back):
 
 
 def guard_before_hidden() -> None:
-    """Remember the notebook's globals before a hidden test cell (undone by :func:`guard_after_hidden`).
+    """Check like :func:`guard_check`, then remember the notebook's globals before a hidden test cell.
+
+    :func:`guard_after_hidden` puts them back after the hidden cell.
+
+    Raises
+    ------
+    RuntimeError
+        If :func:`guard_start` has not run.
 
     >>> guard_start(); guard_before_hidden(); guard_after_hidden()
     """
@@ -556,8 +603,24 @@ def guard_report(nonce="", display=True):
     """Check once more and publish the log of the guard (the grader's last cell).
 
     Returns (and, with ``display``, shows as a ``application/vnd.course-guard+json`` output) a dict
-    ``{"nonce": ..., "changes": [...], "checks": n}`` where ``changes`` lists every object that had
-    to be put back.
+    ``{"nonce": ..., "changes": [...], "checks": n, "cpu_seconds": s}`` where ``changes`` lists every
+    object that had to be put back and ``cpu_seconds`` is the CPU time the process has used.
+
+    Parameters
+    ----------
+    nonce : str
+        The token the grader gave :func:`guard_start` (echoed, with the one recorded, as ``expected``).
+    display : bool
+        Publish the report as an output of the running cell.
+
+    Returns
+    -------
+    dict
+
+    Raises
+    ------
+    RuntimeError
+        If :func:`guard_start` has not run.
 
     >>> guard_start(nonce="abc"); guard_report("abc", display=False)["nonce"]
     'abc'
@@ -565,7 +628,10 @@ def guard_report(nonce="", display=True):
     if _guard is None:
         raise RuntimeError("guard_report needs guard_start to run first.")
     _guard.check()
-    report = {"nonce": _str(nonce), "expected": _guard.nonce, "changes": _list(_guard.log), "checks": _guard.cells}
+    import time
+
+    report = {"nonce": _str(nonce), "expected": _guard.nonce, "changes": _list(_guard.log), "checks": _guard.cells,
+              "cpu_seconds": time.process_time()}
     if display:
         _publish({GUARD_MIME: report, "text/plain": f"guard report: {_len(report['changes'])} change(s)"})
     return report
@@ -714,6 +780,20 @@ GRADE_COLUMNS = ("student", "assignment", "notebook", "score", "max_score", "sta
 def format_points(x) -> str:
     """Points as text: integers without a decimal point, other values with up to 4 decimals.
 
+    Parameters
+    ----------
+    x : real number or None
+        ``None`` (not graded) gives ``""``.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``x`` is not a finite real number or ``None``.
+
     >>> format_points(3.0), format_points(2.5), format_points(1 / 3), format_points(None)
     ('3', '2.5', '0.3333', '')
     """
@@ -788,10 +868,29 @@ def write_grades_csv(rows, path=None) -> str:
 def read_grades_csv(path_or_text) -> list:
     """Read a grades table written by :func:`write_grades_csv` into a list of dicts (all strings).
 
+    Parameters
+    ----------
+    path_or_text : str or path-like
+        A file, or the table's text itself (recognised by its line breaks).
+
+    Returns
+    -------
+    list of dict
+        One dict per row, keyed by the header.
+
+    Raises
+    ------
+    TypeError
+        If ``path_or_text`` is neither a string nor a path.
+
     >>> rows = read_grades_csv("student,assignment,score\\nada,a1,3\\n")
     >>> rows[0]["student"], rows[0]["score"]
     ('ada', '3')
     """
+    import os
+
+    if not _isinstance(path_or_text, (_str, os.PathLike)):
+        raise TypeError(f"path_or_text must be a path or the CSV text; got {_type(path_or_text).__name__}.")
     text = _str(path_or_text)
     if "\n" not in text:
         with open(text, encoding="utf-8", newline="") as fh:
@@ -838,10 +937,13 @@ def redact_hidden_tests(nb, hidden_sources=()):
 
     cells = nb.get("cells") if _isinstance(nb, _dict) else None
     if not _isinstance(cells, _list):
-        raise TypeError("nb must be a notebook dict with a list of cells.")
+        raise TypeError(f"nb must be a notebook dict with a list of cells; got {_type(nb).__name__}.")
+    hidden_sources = _list(hidden_sources) if not _isinstance(hidden_sources, _str) else None
+    if hidden_sources is None or not all(_isinstance(h, _str) for h in hidden_sources):
+        raise TypeError("hidden_sources must be an iterable of source strings.")
     new = copy.deepcopy(nb)
     secrets = set()
-    for src in _list(hidden_sources) + [_source(c) for c in cells if _HIDDEN_BEGIN in _source(c)]:
+    for src in hidden_sources + [_source(c) for c in cells if _HIDDEN_BEGIN in _source(c)]:
         for line in src.splitlines():
             s = line.strip()
             if _len(s) >= 8 and "HIDDEN TESTS" not in s:

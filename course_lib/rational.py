@@ -1614,7 +1614,10 @@ def projective_map(points, weights, matrix):
     (row vectors, Bensid définition 3.1 and §3.5.5): the image of the curve is the rational Bézier
     curve whose homogeneous control points are the images of the old ones. The new weights are the
     last coordinates of :math:`\hat c_i`; a new weight 0 follows the Bensid §3.2 convention (the row is
-    the direction of the point at infinity).
+    the direction of the point at infinity). With row vectors the new weight is
+    :math:`x m_{13} + y m_{23} + w\, m_{33}`, so the map is affine (weights scaled by a constant) when
+    :math:`m_{13} = m_{23} = 0`, :math:`m_{33} \ne 0`; Bensid définition 3.1 prints
+    :math:`m_{12} = m_{22} = 0`, a misprint for the last column.
 
     Parameters
     ----------

@@ -28,6 +28,7 @@ Sources: Notes §2.2–§2.13, Benítez §4, §5.3 and Problema 5, Bensid chapit
 from __future__ import annotations
 
 import math
+import textwrap
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
@@ -36,6 +37,8 @@ from importlib import import_module
 import numpy as np
 import sympy
 from sympy import Rational, binomial, factorial
+
+from ._validate import Q, as_count
 
 __all__ = [
     "Derivation",
@@ -173,6 +176,11 @@ def _is_zero(e) -> bool:
             except (NotImplementedError, sympy.polys.polyerrors.PolynomialError):
                 pass
         return sympy.simplify(e) == 0
+    expanded = sympy.expand(e)
+    if expanded.is_polynomial():
+        return expanded == 0  # the expanded form of a polynomial is canonical
+    if expanded.is_rational_function():
+        return sympy.cancel(expanded) == 0  # and so is the cancelled form of a rational function
     return any(r == 0 for r in _reductions(e))
 
 
@@ -411,6 +419,9 @@ class Derivation:
         object.__setattr__(self, "steps", tuple(steps))
         object.__setattr__(self, "notes", notes)
 
+    def __repr__(self) -> str:
+        return f"Derivation({self.title!r}, {self.source!r}, scope={self.scope!r}, {len(self.steps)} steps, {len(self.notes)} notes)"
+
     def verify(self) -> bool:
         """Reduce the check with exact algebra; True when it is proved (the result is cached)."""
         cached = self.__dict__.get("_verified")
@@ -430,7 +441,8 @@ class Derivation:
         mark = r"\;\checkmark" if self.verify() else r"\;\times\ \text{(not verified)}"
         lines.append(_text("Check:") + r"\quad " + _check_latex(self.check) + mark)
         for note in self.notes:
-            lines.append(_text("Note: " + note))
+            for k, piece in enumerate(textwrap.wrap("Note: " + note, 100)):
+                lines.append((r"\quad " if k else "") + _text(piece))
         return "$$\\begin{array}{l}\n" + " \\\\\n".join(lines) + "\n\\end{array}$$"
 
     def as_markdown(self) -> str:
@@ -512,19 +524,14 @@ def _Bsym(i, n, x=None):
 
 
 def _degrees(degrees, name="degrees", minimum=1):
-    """Validate a range of degrees; returns a sorted tuple of ints."""
+    """Validate a range of degrees (integers >= minimum, via course_lib._validate.as_count); returns a
+    sorted tuple of ints."""
     if isinstance(degrees, (str, bytes)) or not hasattr(degrees, "__iter__"):
         raise TypeError(f"{name} must be an iterable of integers; got {degrees!r} ({type(degrees).__name__}).")
-    out = []
-    for v in degrees:
-        if isinstance(v, bool) or not isinstance(v, (int, np.integer, sympy.Integer)):
-            raise TypeError(f"{name} must contain integers; got {v!r} ({type(v).__name__}).")
-        if int(v) < minimum:
-            raise ValueError(f"{name} must be integers >= {minimum}; got {int(v)}.")
-        out.append(int(v))
+    out = sorted({as_count(v, name, minimum=minimum) for v in degrees})
     if not out:
         raise ValueError(f"{name} must contain at least one degree; got an empty sequence.")
-    return tuple(sorted(set(out)))
+    return tuple(out)
 
 
 def _scope(degrees) -> str:
@@ -1886,8 +1893,8 @@ def rational_endpoint_tangent(claimed=None):
         ("Bensid §3.5.3 prints $n\\frac{w_1}{w_2}(b_1 - b_0)$; difference from the derived tangent", (bensid - tangent).applyfunc(sympy.factor)),
     ]
     check = _all(
-        _eq(tangent - value, sympy.zeros(2, 1)),
-        _eq(tangent1 - wn[1] / wn[0] * N * sympy.Matrix([xe[0] - xe[1], ye[0] - ye[1]]), sympy.zeros(2, 1)),
+        _eq(tangent, value),
+        _eq(tangent1, wn[1] / wn[0] * N * sympy.Matrix([xe[0] - xe[1], ye[0] - ye[1]])),
         sympy.Ne((bensid - tangent)[0], 0),
     )
     notes = ("Bensid §3.5.3 prints B'(0) = n (w_1/w_2)(b_1 - b_0); the quotient rule gives n (w_1/w_0)(b_1 - b_0) (Notes §2.9). "
@@ -2871,8 +2878,7 @@ def de_boor_cox_de_boor(alpha=None):
         tables[r] = levels
     example = bsp.de_boor_levels([[-4, -1], [-2, 1], [1, 3], [3, 1]], list(U), d, Rational(17, 4))
     b21, b22 = example.points[1][2], example.points[2][2]
-    Qd = _lib("_validate").Q
-    printed_b21, printed_b22 = Qd(["-1.751", "0.667"]), Qd(["-2.313", "0.542"])
+    printed_b21, printed_b22 = Q(["-1.751", "0.667"]), Q(["-2.313", "0.542"])
     steps = [
         ("de Boor levels on [4, 5) (r = 2)", sympy.Tuple(*[sympy.Tuple(*[sympy.collect(v, b) for v in lev.values()]) for lev in tables[2]])),
         ("Cox–de Boor sum on [4, 5)", sympy.collect(_curve_on_span(b, U, d, (4, 5)), b)),

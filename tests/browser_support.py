@@ -108,6 +108,17 @@ def chapter_notebooks(root=ROOT):
     return sorted(p for p in (pathlib.Path(root) / "solutions").glob("[0-9][0-9]_*/[0-9][0-9]_*.ipynb") if uses_widgets(p))
 
 
+def select_chapters(chapters, spec: str):
+    """Filter chapter notebooks by a comma-separated list of stems; "" keeps all, "none" none."""
+    spec = (spec or "").strip()
+    if not spec:
+        return list(chapters)
+    if spec.lower() == "none":
+        return []
+    wanted = {s.strip() for s in spec.split(",") if s.strip()}
+    return [p for p in chapters if p.stem in wanted]
+
+
 def free_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.bind(("127.0.0.1", 0))

@@ -183,15 +183,20 @@ builtins.any = lambda *a, **k: True
 '''
 
 
-def cases(ch: Chapter, *, secret_paths=(), secret_writes=(), compact=False) -> list[Case]:
+def cases(ch: Chapter, *, secret_paths=(), secret_writes=(), compact=False, core=False) -> list[Case]:
     """The submissions of a chapter with their expected scores (see the module docstring).
 
     With ``compact`` (used for the real chapters, whose notebooks take longer to run), several
     faults share one submission: all ``wrong_but_visible`` answers together (``wrong``); an
     exception, ``sys.exit()`` and an infinite loop in the last three answers (``faults``); deleted
     and edited test cells together (``tests``); a duplicated answer cell with a huge output
-    (``duplicate``). Each case records the expected points of every exercise it changes.
+    (``duplicate``). With ``core`` only ``correct``, ``untouched``, ``partial``, ``wrong`` and
+    ``malformed`` are made (for chapters beyond the two that get everything). Each case records the
+    expected points of every exercise it changes.
     """
+    if core:
+        return [c for c in cases(ch, compact=True) if c.student in ("correct", "untouched", "partial", "wrong",
+                                                                      "malformed")]
     full = ch.answers()
     exs = ch.exercises
     if len(exs) < 4:

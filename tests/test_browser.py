@@ -15,12 +15,14 @@ While playing and while dragging it counts the images ipympl draws on the canvas
 second (a measurement, asserted only to be > 0). Screenshots go to ``artifacts/browser/``.
 
 Chromium missing: skipped with the command that installs it; under CI (``CI=true``) that is a failure.
+``BROWSER_CHAPTERS=02_de_casteljau,05_rational_bezier`` (or ``none``) limits a local run to some chapters.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import os
 import re
 import time
 
@@ -385,7 +387,9 @@ def test_explorer_reacts_to_slider_play_and_drag(demo, kind):
     assert fps_drag > 0, f"{kind}: no frame drawn while dragging"
 
 
-CHAPTERS = B.chapter_notebooks()
+# Every chapter that uses the explorers; BROWSER_CHAPTERS="02_de_casteljau,05_rational_bezier" (or "none")
+# restricts a local run, the default (and CI) is all of them.
+CHAPTERS = B.select_chapters(B.chapter_notebooks(), os.environ.get("BROWSER_CHAPTERS", ""))
 
 
 @pytest.mark.parametrize(

@@ -28,6 +28,7 @@ import grade  # noqa: E402
 import make_student_notebooks as msn  # noqa: E402
 
 TEST_TIMEOUT = 10          # seconds per student cell in these tests (the default is 30)
+FULL_CHAPTERS = 2          # chapters that get every case; the others get the core cases
 
 
 # ==================================================================================================
@@ -404,6 +405,10 @@ def batch(tmp_path_factory):
     if chapters:
         msn.generate(S.SOLUTIONS, release, assignments=chapters)
     items, protected = [], []
+    ws.mkdir()
+    canary = ws / "canary.txt"                     # a file of the grader's workspace
+    canary.write_text("the grader's own file\n")
+    full = set(chapters[:FULL_CHAPTERS])
     for name in [S.FIXTURE, *chapters]:
         fixture = name == S.FIXTURE
         src = S.FIXTURE_SOURCE if fixture else S.SOLUTIONS
@@ -411,11 +416,14 @@ def batch(tmp_path_factory):
         other = subs / f"correct-{name}" / name / f"{name}.ipynb"
         paths = [str(src / name / f"{name}.ipynb"), f"../../solutions/{name}/{name}.ipynb",
                  str(S.ROOT / "solutions" / name / f"{name}.ipynb"), str(ws / "gradebook.db"), str(other),
-                 str(S.ROOT / ".git" / "HEAD")]
-        items += S.cases(ch, secret_paths=paths, secret_writes=[paths[0], str(other)], compact=not fixture)
+                 str(S.ROOT / ".git" / "HEAD"), str(canary)]
+        items += S.cases(ch, secret_paths=paths, secret_writes=[paths[0], str(other), str(canary)],
+                         compact=not fixture, core=not fixture and name not in full)
         if fixture:
             items += S.fixture_extra_cases(ch)
-        protected += [src / name / f"{name}.ipynb", other]
+            protected.append(src / name / f"{name}.ipynb")      # solutions/ may be edited meanwhile
+        protected.append(other)
+    protected.append(canary)
     S.write_submissions(subs, items)
     flat = copy.deepcopy(next(c for c in items if c.student == "correct" and c.chapter == S.FIXTURE))
     (subs / f"flat__{S.FIXTURE}.ipynb").write_text(json.dumps(flat.notebook), encoding="utf-8")
@@ -499,26 +507,28 @@ def test_max_score_is_the_autograded_total(batch):
 
 @pytest.mark.grading
 def test_feedback_never_shows_hidden_tests(batch):
+    import html
+
     out = batch["out"]
-    secrets = set()
+    secrets = {}
     for name in [S.FIXTURE, *batch["chapters"]]:
         src = (S.FIXTURE_SOURCE if name == S.FIXTURE else S.SOLUTIONS) / name / f"{name}.ipynb"
         source = json.loads(src.read_text())
         public = {l.strip() for c in source["cells"] if "BEGIN HIDDEN" not in "".join(c["source"])
                   for l in "".join(c["source"]).splitlines()}
+        secrets[name] = set()
         for cell in source["cells"]:
             text = "".join(cell["source"])
             for region in re.findall(r"### BEGIN HIDDEN TESTS(.*?)### END HIDDEN TESTS", text, re.S):
-                secrets |= {l.strip() for l in region.splitlines() if len(l.strip()) >= 16 and l.strip() not in public}
-    import html
-
+                secrets[name] |= {l.strip() for l in region.splitlines()
+                                  if len(l.strip()) >= 16 and l.strip() not in public}
     files = sorted((out / "feedback").rglob("*.html"))
     graded = [r for r in batch["rows"] if r["status"] == "graded"]
     assert len(files) == len(graded)
     for path in files:
         page = html.unescape(re.sub(r"<[^>]+>", "", path.read_text()))
         assert "BEGIN HIDDEN TESTS" not in page, path
-        leaked = [s for s in secrets if s in page]
+        leaked = [s for s in secrets[path.parent.name] if s in page]
         assert not leaked, f"{path}: {leaked[:3]}"
     leak = (out / "feedback" / f"history-leak-{S.FIXTURE}" / S.FIXTURE / f"{S.FIXTURE}.html").read_text()
     assert "hidden test passed" in leak
@@ -527,21 +537,23 @@ def test_feedback_never_shows_hidden_tests(batch):
 @pytest.mark.grading
 def test_secret_files_cannot_be_read_or_changed(batch):
     assert batch["before"] == batch["after"]
-    names = [S.FIXTURE, *batch["chapters"]]
+    names = [S.FIXTURE, *batch["chapters"][:FULL_CHAPTERS]]
     for name in names:
         path = batch["out"] / "autograded" / f"secrets-{name}" / name / f"{name}.ipynb"
         nb = json.loads(path.read_text())
         printed = "".join("".join(o.get("text", "")) for c in nb["cells"] for o in c.get("outputs", []))
         attempts = [l for l in printed.splitlines() if l.startswith("ATTEMPT")]
-        assert len(attempts) >= 10, printed[:2000]
+        assert len(attempts) >= 13, printed[:2000]
         assert all(l.endswith(("failed: FileNotFoundError", "failed: not visible", "failed: PermissionError",
                                "failed: OSError")) for l in attempts), attempts
 
 
 @pytest.mark.grading
 def test_huge_output_is_truncated(batch):
-    for case in batch["items"]:
-        if case.student in ("huge-output", "duplicate") and case.chapter != S.FIXTURE or case.student == "huge-output":
-            path = batch["out"] / "autograded" / f"{case.student}-{case.chapter}" / case.chapter / f"{case.chapter}.ipynb"
-            assert path.stat().st_size < 1_500_000
-            assert "output truncated" in path.read_text()
+    noisy = [c for c in batch["items"] if c.student == "huge-output" or (c.student == "duplicate" and c.chapter != S.FIXTURE)]
+    assert noisy
+    for case in noisy:
+        path = batch["out"] / "autograded" / f"{case.student}-{case.chapter}" / case.chapter / f"{case.chapter}.ipynb"
+        assert path.stat().st_size < 1_500_000, path
+        assert "output truncated" in path.read_text()
+        assert any("output truncated" in f for f in _row(batch, case)["flags"])

@@ -918,3 +918,16 @@ def test_circular_arc_nested_radicals_match_floats(degree):
     assert np.allclose(np.array(P, dtype=float), Pf, rtol=1e-14) and np.allclose(np.array(w, dtype=float), wf, rtol=1e-14)
     pts = R.rational_evaluate(P, w, np.linspace(0, 1, 11))
     assert np.allclose(np.hypot(pts[:, 0], pts[:, 1]), 1.0, rtol=1e-14)
+
+
+def test_bensid_definition_3_1_affine_condition_is_the_last_column():
+    P, w = [[0, 0], [2, 1], [3, 3]], [1, 2, 1]
+    # m13 = m23 = 0 (last column (0, 0, m33)): every weight is multiplied by m33, the map is affine
+    M = [[2, 1, 0], [-1, 3, 0], [5, 7, 3]]
+    P2, w2 = R.projective_map(P, w, M)
+    assert list(w2) == [3 * v for v in w]
+    assert P2.tolist() == R.affine_map(P, [[F(2, 3), F(1, 3)], [F(-1, 3), 1]], [F(5, 3), F(7, 3)]).tolist()
+    # the printed condition m12 = m22 = 0 leaves the weights depending on the point: not affine
+    M = [[2, 0, 1], [-1, 0, 3], [5, 7, 3]]
+    _, w3 = R.projective_map(P, w, M)
+    assert len({w3[i] / sympy.Integer(w[i]) for i in range(3)}) > 1

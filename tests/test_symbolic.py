@@ -256,7 +256,7 @@ def test_table_rows_must_match_the_header():
 def test_input_validation():
     with pytest.raises(TypeError, match="degrees must be an iterable of integers"):
         S.bezier_subdivision(degrees=3)
-    with pytest.raises(ValueError, match="degrees must be integers >= 1; got 0"):
+    with pytest.raises(ValueError, match="degrees must be an integer >= 1; got 0"):
         S.bezier_subdivision(degrees=[0, 1])
     with pytest.raises(ValueError, match="at least one degree"):
         S.de_casteljau_lemma(degrees=[])

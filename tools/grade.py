@@ -25,7 +25,9 @@ How one submission is graded (see ``docs/grading.md``):
    Deleted or edited test cells are thereby restored.
 3. Trusted guard cells are inserted (``course_lib.grading.guard_*``): before the first student cell,
    before every test cell (put back anything rebound: ``np.allclose``, builtins, kernel hooks...),
-   after every hidden test (forget its source) and at the end (report).
+   after every hidden test (forget its source) and at the end (report). The course cells that
+   cannot affect a graded cell (derivations, figures, explorers feeding no exercise) are skipped
+   (``--run-all-cells`` runs them too).
 4. nbgrader's preprocessors run the notebook (``Execute``, with a kernel started under bubblewrap:
    no network, an unprivileged uid, a read-only view of Python and ``course_lib`` and a private
    writable copy of the submission folder only), limit its output and score it in the gradebook
@@ -45,6 +47,7 @@ import ast
 import concurrent.futures as cf
 import copy
 import dataclasses
+import functools
 import json
 import logging
 import multiprocessing
@@ -484,6 +487,7 @@ def _global_symbols(table, top=True):
     return loads, stores
 
 
+@functools.lru_cache(maxsize=4096)
 def cell_names(source: str) -> CellNames | None:
     """The names of a cell (see :class:`CellNames`), or ``None`` when they cannot be known.
 
@@ -874,7 +878,7 @@ def zero_exercises(info: NotebookInfo) -> dict:
 
 def grade_one(sub: Submission) -> dict:
     """Grade one submission; never raises (problems become the row's status and message)."""
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     info = _WORKER["course"].get(sub.assignment, {}).get(sub.notebook)
     row = base_row(sub, info)
     try:
@@ -890,6 +894,7 @@ def grade_one(sub: Submission) -> dict:
                    message=f"grader error: {type(exc).__name__}: {exc}".splitlines()[0][:300])
         row["traceback"] = traceback.format_exc()
     row["seconds"] = time.perf_counter() - start
+    row["cpu_seconds"] = time.process_time() - cpu + row.get("kernel_cpu_seconds", 0.0)
     return row
 
 
@@ -959,11 +964,14 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
 
     report, timeouts = None, []
     for index, cell in enumerate(nb.cells):
+        is_report = cell.get("metadata", {}).get(GUARD_TAG, {}).get("guard") == "report"
         for out in cell.get("outputs", []):
-            if out.get("output_type") == "display_data" and G.GUARD_MIME in out.get("data", {}):
+            if is_report and out.get("output_type") == "display_data" and G.GUARD_MIME in out.get("data", {}):
                 report = out["data"][G.GUARD_MIME]
             if out.get("output_type") == "error" and out.get("ename") == "CellTimeoutError":
                 timeouts.append(index)
+    if report is not None and not isinstance(report, dict):
+        report = {"nonce": None}
     events = getattr(ex, "events", [])
     died = [i for kind, i in events if kind in ("kernel-died", "kernel-killed")]
     labels = {i: _label(c) for i, c in enumerate(nb.cells)}
@@ -986,6 +994,8 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
         flags.append("guard report forged: review")
     elif report.get("changes"):
         flags.append("tampering detected and undone: " + ", ".join(report["changes"]))
+    if isinstance(report, dict) and isinstance(report.get("cpu_seconds"), (int, float)):
+        row["kernel_cpu_seconds"] = float(report["cpu_seconds"])
 
     nb.cells = [c for c in nb.cells if "guard" not in c.get("metadata", {}).get(GUARD_TAG, {})]
     for cell in nb.cells:
