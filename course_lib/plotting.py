@@ -848,7 +848,7 @@ def plot_bezier(points, ax=None, *, num=200, interval=(0, 1), polygon=True, hull
     """
     ax = _axes(ax)
     _, xy = bezier_samples(points, num, interval)
-    ax.plot(xy[:, 0], xy[:, 1], **style("curve", label="Bézier curve", **kwargs))
+    ax.plot(xy[:, 0], xy[:, 1], **style("curve", **{"label": "Bézier curve", **kwargs}))
     if hull:
         from matplotlib.patches import Polygon
 
@@ -928,7 +928,7 @@ def plot_rational(points, weights, ax=None, *, num=200, polygon=True, labels=Fal
     """
     ax = _axes(ax)
     _, xy = rational_samples(points, weights, num)
-    ax.plot(xy[:, 0], xy[:, 1], **style("curve", label="rational Bézier curve", **kwargs))
+    ax.plot(xy[:, 0], xy[:, 1], **style("curve", **{"label": "rational Bézier curve", **kwargs}))
     if polygon:
         plot_control_polygon(points, ax, labels=labels)
     return ax
@@ -964,7 +964,7 @@ def plot_bspline(points, knots, degree, ax=None, *, num=200, polygon=True, knot_
     """
     ax = _axes(ax)
     _, xy = bspline_samples(points, knots, degree, num)
-    ax.plot(xy[:, 0], xy[:, 1], **style("curve", label="B-spline curve", **kwargs))
+    ax.plot(xy[:, 0], xy[:, 1], **style("curve", **{"label": "B-spline curve", **kwargs}))
     if knot_points:
         a, b = (float(v) for v in _bspline.domain(knots, degree))
         U = sorted({float(k) for k in to_float(_bspline.validate_knots(knots)) if a <= float(k) <= b})
@@ -1094,7 +1094,7 @@ def plot_nurbs(points, weights, knots, degree, ax=None, *, num=200, polygon=True
         phi = np.linspace(0, 2 * np.pi, 361)
         ax.plot(np.cos(phi), np.sin(phi), **style("reference", label="unit circle"))
     _, xy = nurbs_samples(points, weights, knots, degree, num)
-    ax.plot(xy[:, 0], xy[:, 1], **style("curve", label="NURBS curve", **kwargs))
+    ax.plot(xy[:, 0], xy[:, 1], **style("curve", **{"label": "NURBS curve", **kwargs}))
     if polygon:
         plot_control_polygon(points, ax)
     return ax

@@ -344,7 +344,10 @@ def test_chapter_discovery(tmp_path):
     notebook(tmp_path / "solutions" / "04_y" / "04_y.ipynb", "import course_lib.widgets as W")
     notebook(tmp_path / "solutions" / "05_z" / "05_z.ipynb", "from course_lib import bezier")
     notebook(tmp_path / "solutions" / "06_w" / "other.ipynb", "from course_lib import widgets")
-    assert [p.stem for p in B.chapter_notebooks(tmp_path)] == ["03_x", "04_y"]
+    found = B.chapter_notebooks(tmp_path)
+    assert [p.stem for p in found] == ["03_x", "04_y"]
+    assert B.select_chapters(found, "") == found and B.select_chapters(found, "none") == []
+    assert [p.stem for p in B.select_chapters(found, " 04_y ,nope")] == ["04_y"]
 
 
 def test_demo_notebook_runs_without_errors(demo):
@@ -395,7 +398,8 @@ CHAPTERS = B.select_chapters(B.chapter_notebooks(), os.environ.get("BROWSER_CHAP
 @pytest.mark.parametrize(
     "chapter",
     [pytest.param(p, id=p.stem) for p in CHAPTERS]
-    or [pytest.param(None, id="none", marks=pytest.mark.skip(reason="no chapter notebook uses course_lib.widgets yet"))],
+    or [pytest.param(None, id="none", marks=pytest.mark.skip(
+        reason="no chapter notebook to open (none uses course_lib.widgets, or BROWSER_CHAPTERS left them out)"))],
 )
 def test_chapter_notebook_explorers(page, lab, chapter):
     session = NotebookSession(page, lab, lab.paths[chapter.stem])

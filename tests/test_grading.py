@@ -377,8 +377,9 @@ def test_sandbox_command_binds_only_what_the_kernel_needs(tmp_path):
     assert cmd[0].endswith("bwrap") and "--unshare-all" in cmd and "--die-with-parent" in cmd
     assert cmd[cmd.index("--uid") + 1] == "65534" and "--clearenv" in cmd
     binds = [cmd[i + 1] for i, a in enumerate(cmd) if a in ("--bind", "--ro-bind", "--ro-bind-try")]
-    writable = [cmd[i + 1] for i, a in enumerate(cmd) if a == "--bind"]
-    assert sorted(writable) == sorted(str(p) for p in (box.work, box.cache, box.run))
+    writable = [(cmd[i + 1], cmd[i + 2]) for i, a in enumerate(cmd) if a == "--bind"]
+    assert sorted(writable) == sorted([(str(box.work), box.inside_work), (str(box.cache), "/cache"),
+                                       (str(box.run), "/run/kernel")])
     for path in binds:
         assert not (path == str(S.ROOT) or path.startswith(str(S.ROOT / "solutions")) or path.startswith(str(S.ROOT / "tests")))
 
@@ -514,8 +515,9 @@ def test_feedback_never_shows_hidden_tests(batch):
     for name in [S.FIXTURE, *batch["chapters"]]:
         src = (S.FIXTURE_SOURCE if name == S.FIXTURE else S.SOLUTIONS) / name / f"{name}.ipynb"
         source = json.loads(src.read_text())
-        public = {l.strip() for c in source["cells"] if "BEGIN HIDDEN" not in "".join(c["source"])
-                  for l in "".join(c["source"]).splitlines()}
+        public = {l.strip() for c in source["cells"]
+                  for l in re.sub(r"### BEGIN HIDDEN TESTS.*?### END HIDDEN TESTS", "", "".join(c["source"]),
+                                  flags=re.S).splitlines()}
         secrets[name] = set()
         for cell in source["cells"]:
             text = "".join(cell["source"])

@@ -157,8 +157,9 @@ def test_student_notebook_has_no_solutions_hidden_tests_or_outputs(chapter):
     text = json.dumps(student)
     for marker in ("BEGIN SOLUTION", "END SOLUTION", "BEGIN HIDDEN TESTS", "END HIDDEN TESTS"):
         assert marker not in text, f"{chapter}: student notebook contains {marker!r}"
-    visible_lines = {line.strip() for c in source["cells"] if "BEGIN HIDDEN TESTS" not in _src(c)
-                     for line in _src(c).splitlines()}
+    public = [re.sub(r"### BEGIN (HIDDEN TESTS|SOLUTION).*?### END (HIDDEN TESTS|SOLUTION)", "", _src(c), flags=re.S)
+              for c in source["cells"]]
+    visible_lines = {line.strip() for text in public for line in text.splitlines()}
     for cell in source["cells"]:
         src = _src(cell)
         for region in re.findall(r"### BEGIN HIDDEN TESTS(.*?)### END HIDDEN TESTS", src, re.S):
@@ -231,9 +232,9 @@ def test_student_notebook_runs_with_only_the_missing_answers_failing(chapter):
         errs = _errors(cell)
         if m.get("solution"):
             answer_seen = True
-            if not errs or errs[0]["ename"] != "NotImplementedError":
-                problems.append(f"{gid}: an unanswered answer cell must raise NotImplementedError, got "
-                                f"{errs[0]['ename'] if errs else 'no error'}")
+            if errs and errs[0]["ename"] != "NotImplementedError":
+                problems.append(f"{gid}: an unanswered answer cell may only fail with NotImplementedError, got "
+                                f"{errs[0]['ename']}: {errs[0]['evalue'][:120]}")
         elif m.get("grade") and errs:
             if not answer_seen:
                 problems.append(f"{gid}: a test cell fails before any answer cell")

@@ -620,9 +620,11 @@ class Sandbox:
 
     Read-only: /usr (and the /bin, /lib... links), a few files of /etc, the Python installation,
     the virtual environment and the ``course_lib`` package. Writable: ``work`` (a private copy of
-    the submission folder, the kernel's working directory and $HOME), ``cache`` (matplotlib and
-    IPython caches) and ``run`` (the connection file and the kernel's ipc sockets). Nothing else of
-    the machine is visible: not the repository, the solutions, the gradebook or the other jobs.
+    the submission folder, the kernel's working directory and $HOME, seen as
+    ``/home/student/<assignment>``), ``cache`` (matplotlib and IPython caches, ``/cache``) and
+    ``run`` (the connection file and the kernel's ipc sockets, ``/run/kernel``). Nothing else of the
+    machine is visible, not even the names of the grader's folders: not the repository, the
+    solutions, the gradebook or the other jobs.
     """
 
     def __init__(self, job_dir: pathlib.Path, settings: Settings, workdir_name: str = "work"):
@@ -632,6 +634,7 @@ class Sandbox:
         self.cache = job_dir / "cache"
         self.settings = settings
         self.inside_work = f"/home/student/{workdir_name}"
+        self.inside_run = "/run/kernel"
         for d in (self.work, self.run, self.cache):
             d.mkdir(parents=True, exist_ok=True)
 
@@ -663,7 +666,7 @@ class Sandbox:
         cmd += ["--dev", "/dev", "--proc", "/proc", "--tmpfs", "/tmp",
                 "--bind", str(self.work), self.inside_work,
                 "--bind", str(self.cache), "/cache",
-                "--bind", str(self.run), str(self.run),
+                "--bind", str(self.run), self.inside_run,
                 "--chdir", self.inside_work, "--clearenv"]
         env = {
             "HOME": self.inside_work, "PATH": f"{os.path.realpath(sys.prefix)}/bin:/usr/bin:/bin",
@@ -760,7 +763,12 @@ def _classes():
             return True
 
         def format_kernel_cmd(self, extra_arguments=None):
-            return self.sandbox.kernel_command(os.path.realpath(self.connection_file), list(extra_arguments or []))
+            # The kernel sees the run folder as /run/kernel: give it a connection file with that path.
+            box = self.sandbox
+            info = json.loads(pathlib.Path(self.connection_file).read_text())
+            info["ip"] = f"{box.inside_run}/{pathlib.Path(info['ip']).name}"
+            (box.run / "kernel-inside.json").write_text(json.dumps(info))
+            return box.kernel_command(f"{box.inside_run}/kernel-inside.json", list(extra_arguments or []))
 
     class SandboxExecute(Execute):
         """nbgrader's Execute, plus: output limits, and a dead or stuck kernel zeroes what is left."""
