@@ -899,6 +899,7 @@ def read_grades_csv(path_or_text) -> list:
 
 
 _HIDDEN_BEGIN = "### BEGIN HIDDEN TESTS"
+_HIDDEN_REGION = re.compile(r"### BEGIN HIDDEN TESTS(.*?)### END HIDDEN TESTS", re.S)
 
 
 def redact_hidden_tests(nb, hidden_sources=()):
@@ -906,9 +907,10 @@ def redact_hidden_tests(nb, hidden_sources=()):
 
     Every cell whose source contains ``### BEGIN HIDDEN TESTS`` keeps its points and score but its
     source becomes ``# hidden test`` and its outputs one line, ``hidden test passed`` or
-    ``hidden test failed``. In every other output, lines of the hidden tests' sources (from the
-    notebook and from ``hidden_sources``) are replaced by ``[hidden test line]``, so a student cell
-    that printed the kernel's history shows nothing of them.
+    ``hidden test failed``. In every other output, the lines of the hidden test regions (from the
+    notebook and from ``hidden_sources``) that appear nowhere else in the notebook's sources are
+    replaced by ``[hidden test line]``, so a student cell that printed the kernel's history shows
+    nothing of them.
 
     Parameters
     ----------
@@ -942,12 +944,14 @@ def redact_hidden_tests(nb, hidden_sources=()):
     if hidden_sources is None or not all(_isinstance(h, _str) for h in hidden_sources):
         raise TypeError("hidden_sources must be an iterable of source strings.")
     new = copy.deepcopy(nb)
+    public = "\n".join(_HIDDEN_REGION.sub("", _source(c)) for c in cells)
     secrets = set()
     for src in hidden_sources + [_source(c) for c in cells if _HIDDEN_BEGIN in _source(c)]:
-        for line in src.splitlines():
-            s = line.strip()
-            if _len(s) >= 8 and "HIDDEN TESTS" not in s:
-                secrets.add(s)
+        for region in _HIDDEN_REGION.findall(src) or [src]:
+            for line in region.splitlines():
+                s = line.strip()
+                if _len(s) >= 8 and "HIDDEN TESTS" not in s and s not in public:
+                    secrets.add(s)
     for cell in new["cells"]:
         if cell.get("cell_type") != "code":
             continue

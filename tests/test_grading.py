@@ -515,9 +515,8 @@ def test_feedback_never_shows_hidden_tests(batch):
     for name in [S.FIXTURE, *batch["chapters"]]:
         src = (S.FIXTURE_SOURCE if name == S.FIXTURE else S.SOLUTIONS) / name / f"{name}.ipynb"
         source = json.loads(src.read_text())
-        public = {l.strip() for c in source["cells"]
-                  for l in re.sub(r"### BEGIN HIDDEN TESTS.*?### END HIDDEN TESTS", "", "".join(c["source"]),
-                                  flags=re.S).splitlines()}
+        public = "\n".join(re.sub(r"### BEGIN HIDDEN TESTS.*?### END HIDDEN TESTS", "", "".join(c["source"]), flags=re.S)
+                           for c in source["cells"])
         secrets[name] = set()
         for cell in source["cells"]:
             text = "".join(cell["source"])

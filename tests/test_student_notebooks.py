@@ -157,18 +157,17 @@ def test_student_notebook_has_no_solutions_hidden_tests_or_outputs(chapter):
     text = json.dumps(student)
     for marker in ("BEGIN SOLUTION", "END SOLUTION", "BEGIN HIDDEN TESTS", "END HIDDEN TESTS"):
         assert marker not in text, f"{chapter}: student notebook contains {marker!r}"
-    public = [re.sub(r"### BEGIN (HIDDEN TESTS|SOLUTION).*?### END (HIDDEN TESTS|SOLUTION)", "", _src(c), flags=re.S)
-              for c in source["cells"]]
-    visible_lines = {line.strip() for text in public for line in text.splitlines()}
+    public = "\n".join(re.sub(r"### BEGIN (HIDDEN TESTS|SOLUTION).*?### END (HIDDEN TESTS|SOLUTION)", "", _src(c),
+                               flags=re.S) for c in source["cells"])
     for cell in source["cells"]:
         src = _src(cell)
         for region in re.findall(r"### BEGIN HIDDEN TESTS(.*?)### END HIDDEN TESTS", src, re.S):
             for line in region.splitlines():
-                if len(line.strip()) >= 12 and line.strip() not in visible_lines:
+                if len(line.strip()) >= 12 and line.strip() not in public:
                     assert line.strip() not in text, f"{chapter}: hidden test line leaked: {line.strip()!r}"
         for region in re.findall(r"### BEGIN SOLUTION(.*?)### END SOLUTION", src, re.S):
             for line in region.splitlines():
-                if len(line.strip()) >= 25 and line.strip() not in visible_lines:
+                if len(line.strip()) >= 25 and line.strip() not in public:
                     assert line.strip() not in text, f"{chapter}: solution line leaked: {line.strip()!r}"
     for cell in student["cells"]:
         if cell["cell_type"] == "code":
