@@ -97,7 +97,7 @@ def main(argv=None) -> int:
         mean = sum(per) / len(per)
         kernel = sum(r.get("kernel_cpu_seconds", 0.0) for r in graded) / len(graded)
         print(f"CPU time per graded submission: {mean:.2f} s ({kernel:.2f} s in the sandboxed kernel) -> at most "
-              f"{60 * workers / mean:.1f} submissions per minute with {workers} worker(s) on otherwise idle CPUs")
+              f"{60 * min(workers, os.cpu_count() or 1) / mean:.1f} submissions per minute on otherwise idle CPUs")
     print(f"grading phase (without {max(setup, 0):.1f} s of set-up): {60 * len(rows) / max(total - setup, 1e-9):.1f} "
           "submissions per minute")
     if errors:

@@ -11,7 +11,6 @@ import math
 import os
 import pathlib
 import re
-import shutil
 import subprocess
 import sys
 

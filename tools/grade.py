@@ -738,7 +738,6 @@ def _classes():
     from jupyter_client.manager import AsyncKernelManager
     from jupyter_core.utils import run_sync
     from nbclient.exceptions import CellTimeoutError, DeadKernelError
-    from nbformat.v4 import output_from_msg  # noqa: F401 (imported for nbclient's output hook)
     from nbgrader.preprocessors import Execute
 
     class SandboxKernelManager(AsyncKernelManager):
