@@ -87,10 +87,19 @@ def _levels(P: np.ndarray, t) -> list:
     levels = [P]
     s = 1 - t
     cur = P
+    # symbolic entries are expanded level by level: expanding each level once is far cheaper than
+    # expanding the nested products of the last level at the end
+    symbolic = P.dtype == object and (_is_symbolic(t) or any(_is_symbolic(v) for v in P.ravel()))
     for _ in range(P.shape[0] - 1):
         cur = cur[:-1] * s + cur[1:] * t
+        if symbolic:
+            cur = _tidy(cur)
         levels.append(cur)
     return levels
+
+
+def _is_symbolic(v) -> bool:
+    return isinstance(v, sympy.Basic) and not v.is_number
 
 
 def _point(P: np.ndarray, t):

@@ -57,6 +57,7 @@ __all__ = [
     "plot_curvature_comb",
     "plot_difference_curve",
     "plot_knot_insertion",
+    "inline_figures",
 ]
 
 #: The Okabe–Ito colour-blind-safe palette, by role.
@@ -1271,3 +1272,60 @@ def plot_knot_insertion(points, knots, degree, t, times=1, ax=None, *, num=200):
     if k is not None:
         ax.plot([Q[k, 0]], [Q[k, 1]], **style("highlight", label="control point on the curve"))
     return ax
+
+
+# ----------------------------------------------------------------------------------------------
+# notebook set-up
+# ----------------------------------------------------------------------------------------------
+
+
+def inline_figures(crop=False):
+    """Choose how Jupyter's inline backend turns figures into images.
+
+    By default the inline backend crops every figure to the box around its artists
+    (``bbox_inches="tight"``), which lays out all text twice and roughly doubles the time to show a
+    figure. The chapters lay out their figures themselves (subplot parameters chosen for each
+    figure), so they switch the cropping off: figures appear at their own size, about 30 % faster.
+    Call ``inline_figures(crop=True)`` to get the cropping back (useful when your own labels fall
+    outside the figure), or ``fig.tight_layout()`` on one figure.
+
+    Outside IPython, or before the inline backend is loaded, nothing happens.
+
+    Parameters
+    ----------
+    crop : bool, default False
+        True restores the inline backend's default cropping.
+
+    Returns
+    -------
+    bool
+        True if the inline backend was configured, False if there was nothing to configure.
+
+    Raises
+    ------
+    TypeError
+        If ``crop`` is not a bool.
+
+    Examples
+    --------
+    >>> inline_figures()  # a plain Python session has no inline backend
+    False
+    >>> inline_figures("yes")
+    Traceback (most recent call last):
+    ...
+    TypeError: crop must be True or False; got 'yes'.
+    """
+    if not isinstance(crop, bool):
+        raise TypeError(f"crop must be True or False; got {crop!r}.")
+    try:
+        from IPython import get_ipython
+        from matplotlib_inline.config import InlineBackend
+    except ImportError:  # no Jupyter here
+        return False
+    shell = get_ipython()
+    if shell is None or not hasattr(shell, "kernel"):  # plain Python or a terminal IPython
+        return False
+    # The setting is read when the inline backend is activated, and applied at once if it already is.
+    InlineBackend.instance(parent=shell).print_figure_kwargs = {"bbox_inches": "tight" if crop else None}
+    return True
+

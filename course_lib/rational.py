@@ -119,7 +119,11 @@ def _tidy_value(v):
     if v.free_symbols:
         # one symbol (typically t): cancel to p/q in lowest terms; several symbols: one fraction
         # without the gcd, which would be slow
-        return sympy.cancel(v) if len(v.free_symbols) == 1 else sympy.together(v)
+        if len(v.free_symbols) != 1:
+            return sympy.together(v)
+        # cancel works much faster on expanded numerator and denominator than on nested products
+        num, den = sympy.fraction(v)
+        return sympy.cancel(sympy.expand(num) / sympy.expand(den))
     if _simple_algebraic(v):
         # rationalise denominators and collect: sqrt(2)/(1 + sqrt(2)) -> 2 - sqrt(2)
         if any(p.exp.is_negative and not p.base.is_Rational for p in v.atoms(sympy.Pow)):
@@ -1314,6 +1318,11 @@ def arc_e_length(theta, radius=1):
     return _tidy(2 * sin(theta / 2) / (1 + 2 * cos(theta / 2)) * radius)
 
 
+# The control points of the unit circle found by _degree5_circle_solution (which solves for them; a
+# test checks that the solution is still this one).
+_DEGREE5_UNIT_CIRCLE = ((1, 0), (1, 4), (-3, 2), (-3, -2), (1, -4), (1, 0))
+
+
 @lru_cache(maxsize=1)
 def _solve_degree5_circle():
     t = sympy.Symbol("t")
@@ -1422,7 +1431,7 @@ def full_circle_degree5(radius=1, center=(0, 0)):
     array([1, 1/5, 1/5, 1/5, 1/5, 1], dtype=object)
     """
     _, radius, C, _, exact = _arc_args(0, radius, center, 0)
-    unit = _degree5_circle_solution()["points"]
+    unit = np.array([[sympy.Integer(x), sympy.Integer(y)] for x, y in _DEGREE5_UNIT_CIRCLE], dtype=object)
     fifth = sympy.Rational(1, 5)
     w = np.array([1, fifth, fifth, fifth, fifth, 1], dtype=object)
     w[0] = w[5] = sympy.Integer(1)

@@ -205,8 +205,12 @@ def _scalar_agree(a, b, tolerance) -> bool:
             return abs(float(a) - float(b)) <= float(tolerance) + 1e-12 * max(1.0, abs(float(b)))
         except TypeError:
             return False
-    diff = sympy.sympify(a) - sympy.sympify(b)
-    diff = sympy.expand(diff)
+    a, b = sympy.sympify(a), sympy.sympify(b)
+    if a == b:  # structurally equal: no algebra needed
+        return True
+    if a.is_Rational and b.is_Rational:
+        return bool(tolerance) and abs(a - b) <= sympy.Rational(str(tolerance)) * (1 + sympy.Rational(1, 10**12))
+    diff = sympy.expand(a - b)
     if diff == 0:
         return True
     if diff.free_symbols:
@@ -321,6 +325,16 @@ def render(value, digits=None) -> list:
     if len(one) > 72 and isinstance(v, list) and v and all(isinstance(x, (list, dict)) for x in v):
         return [_render_one(x, digits) for x in v]
     return [one]
+
+
+def _has_float(v) -> bool:
+    if isinstance(v, list):
+        return any(_has_float(x) for x in v)
+    if isinstance(v, dict):
+        return any(_has_float(x) for x in v.values())
+    if isinstance(v, float):
+        return True
+    return isinstance(v, sympy.Basic) and bool(v.atoms(sympy.Float))
 
 
 def _has_inexact(v) -> bool:
@@ -609,15 +623,18 @@ def check(example_id: str) -> dict:
     >>> c["verdict"], c["text_value"], c["correct"], c["consistent"]
     ('erratum', [-2, -16], [2, 0], True)
     """
-    e = entry(example_id)
-    value = compute(example_id)
+    return _assess(entry(example_id), compute(example_id))
+
+
+def _assess(e, value) -> dict:
+    """The comparison of :func:`check` for a given (plain) value of entry ``e``."""
     text = _text_value(e)
     verdict = "agrees" if _agree(value, _plain(text), e["tolerance"]) else "erratum"
     if e["erratum"] is None:
         correct, ev = value, None
         consistent = verdict == "agrees"
     else:
-        correct, ev = _plain(_correct_value(e)), evidence(example_id)
+        correct, ev = _plain(_correct_value(e)), evidence(e["id"])
         consistent = verdict == "erratum" and _agree(value, correct, 0) and _agree(ev, correct, 0)
     return {"verdict": verdict, "text_value": text, "computed": value, "correct": correct, "evidence": ev, "consistent": consistent}
 
@@ -639,8 +656,15 @@ def report(example_id: str, computed) -> None:
     Raises
     ------
     AssertionError
-        If ``computed`` is not the catalogue's course value, or if the verdict (agrees / erratum)
-        differs from the catalogue's, or if an erratum's correct value or evidence disagrees.
+        If ``computed`` holds floating-point numbers, if its verdict (agrees / erratum) differs from
+        the catalogue's, or if for an erratum it is not the correct value or the evidence disagrees.
+
+    Notes
+    -----
+    The printed block is what nbval compares on every run. That each block shows exactly the
+    catalogue's own value (its ``compute`` expression, evaluated by :func:`compute`) is checked once,
+    against the stored notebook outputs, by the test suite; the notebook does not evaluate the
+    catalogue expression a second time.
     KeyError
         For an unknown id.
 
@@ -659,28 +683,40 @@ def report(example_id: str, computed) -> None:
     >>> report("bensid-ex2.2-point", Q([2.5, 0.5]))
     Traceback (most recent call last):
     ...
-    AssertionError: bensid-ex2.2-point: the value computed here, (5/2, 1/2), differs from the course's value (5/2, 3/8).
+    AssertionError: bensid-ex2.2-point: the value computed here, (5/2, 1/2), does not agree exactly with the text's (2.5, 0.375), and the catalogue records no erratum for this example.
     """
     e = entry(example_id)
-    course = _computed(example_id)
     mine = _plain(computed)
-    if not _agree(mine, course, 0):
+    shown = " ".join(render(mine))
+    if _has_float(mine):
         raise AssertionError(
-            f"{example_id}: the value computed here, {' '.join(render(mine))}, differs from the course's value "
-            f"{' '.join(render(course))}."
+            f"{example_id}: the value computed here, {shown}, contains floating-point numbers; worked examples "
+            "are computed in exact arithmetic (give the inputs with Q(...))."
         )
-    c = check(example_id)
-    expected = "agrees" if e["erratum"] is None else "erratum"
-    if c["verdict"] != expected:
+    c = _assess(e, mine)
+    if e["erratum"] is None and c["verdict"] != "agrees":
+        tol = e["tolerance"]
+        how = "exactly" if not tol else f"within {float(tol):g}"
         raise AssertionError(
-            f"{example_id}: the catalogue says '{expected}' but the computed value "
-            f"{' '.join(render(course))} and the text's {' '.join(render(e['text_value']))} give '{c['verdict']}'."
+            f"{example_id}: the value computed here, {shown}, does not agree {how} with the text's "
+            f"{' '.join(render(e['text_value']))}, and the catalogue records no erratum for this example."
+        )
+    if e["erratum"] is not None and c["verdict"] != "erratum":
+        raise AssertionError(
+            f"{example_id}: the catalogue records an erratum, but the value computed here, {shown}, agrees with "
+            f"the text's {' '.join(render(e['text_value']))}."
         )
     if not c["consistent"]:
         raise AssertionError(
-            f"{example_id}: the erratum is inconsistent: computed {' '.join(render(course))}, correct "
-            f"{' '.join(render(c['correct']))}, evidence {' '.join(render(c['evidence']))}."
+            f"{example_id}: the value computed here, {shown}, is not the erratum's correct value "
+            f"{' '.join(render(c['correct']))} (evidence {' '.join(render(c['evidence']))})."
         )
+    print(_report_text(e, c))
+
+
+def _report_text(e, c) -> str:
+    """The block printed by :func:`report` for entry ``e`` and the assessment ``c`` of its value."""
+    course = c["computed"]
     lines = [_header(e)]
     if e.get("text_says"):
         lines += _wrapped("text says  ", e["text_says"])
@@ -710,7 +746,7 @@ def report(example_id: str, computed) -> None:
         if err.get("correct_says"):
             lines += _wrapped("correct    ", err["correct_says"])
         lines += _wrapped("evidence   ", f"{err['evidence_note'].strip()} → {' '.join(render(c['evidence']))}")
-    print("\n".join(lines))
+    return "\n".join(lines)
 
 
 def errata(text=None) -> list:

@@ -551,6 +551,9 @@ def test_degree5_circle_derivation():
         assert all(sympy.expand(e.subs(s)) == 0 for e in sol["equations"])
     pts = sol["points"]
     assert pts.tolist() == [[1, 0], [1, 4], [-3, 2], [-3, -2], [1, -4], [1, 0]]
+    # full_circle_degree5 uses the stored constant: it must be the solved one
+    assert pts.tolist() == [list(p) for p in R._DEGREE5_UNIT_CIRCLE]
+    assert R.full_circle_degree5()[0].tolist() == pts.tolist()
     # symmetric about the x-axis: P_{5-i} is the mirror image of P_i
     assert all(pts[5 - i].tolist() == [pts[i][0], -pts[i][1]] for i in range(6))
 

@@ -184,15 +184,59 @@ def test_report_names_the_text_s_rounding(capsys):
 
 
 def test_report_rejects_a_different_value():
-    with pytest.raises(AssertionError, match="differs from the course's value"):
+    with pytest.raises(AssertionError, match=r"\(5/2, 1/2\), does not agree exactly with the text's \(2.5, 0.375\)"):
         W.report("bensid-ex2.2-point", Q([2.5, 0.5]))
-    with pytest.raises(AssertionError, match="differs"):
-        W.report("bensid-2.3-matrix-m", [[1, -3, 3, 1], [0, 3, -6, 3], [0, 0, 3, -3], [0, 0, 0, 1]])
+    # the misprinted matrix itself: the catalogue says erratum, so the text's value is refused
+    with pytest.raises(AssertionError, match="records an erratum, but the value computed here"):
+        W.report("bensid-2.3-matrix-m", W.entry("bensid-2.3-matrix-m")["text_value"])
+    # a value that is neither the text's nor the correct one
+    with pytest.raises(AssertionError, match="is not the erratum's correct value"):
+        W.report("bensid-2.3-matrix-m", [[1, -3, 3, -1], [0, 3, -6, 3], [0, 0, 3, -3], [0, 0, 0, 2]])
 
 
 def test_report_compares_the_notebook_value_exactly():
-    with pytest.raises(AssertionError):
+    with pytest.raises(AssertionError, match="contains floating-point numbers"):
         W.report("benitez-5.3-lambda-decimal", 0.55228)
+    with pytest.raises(AssertionError, match="contains floating-point numbers"):
+        W.report("bensid-ex2.2-point", [2.5, 0.375])
+    with pytest.raises(AssertionError, match="does not agree within 5e-06"):
+        W.report("benitez-5.3-lambda-decimal", Q("0.5523"))
+
+
+def _checked_outputs(chapter: str) -> str:
+    nb = json.loads((ROOT / "solutions" / chapter / f"{chapter}.ipynb").read_text(encoding="utf-8"))
+    texts = []
+    for cell in nb["cells"]:
+        if cell["cell_type"] == "code" and "".join(cell["source"]).lstrip().startswith("# NBVAL_CHECK_OUTPUT"):
+            # the printed text of one cell may come in several pieces
+            texts.append("".join("".join(out["text"]) for out in cell.get("outputs", [])
+                                 if out.get("output_type") == "stream" and out.get("name") == "stdout"))
+    return "\n".join(texts)
+
+
+_OUTPUTS = {}
+
+
+@pytest.mark.parametrize("example_id", IDS)
+def test_stored_report_shows_the_catalogue_value(example_id):
+    """nbval checks that each notebook prints its stored outputs; this checks that the stored report
+    of every entry shows exactly the catalogue's value (its compute expression), with its verdict."""
+    e = CATALOGUE[example_id]
+    if e["chapter"] not in _OUTPUTS:
+        _OUTPUTS[e["chapter"]] = _checked_outputs(e["chapter"])
+    expected = W._report_text(e, W.check(example_id))
+    assert expected in _OUTPUTS[e["chapter"]], (
+        f"the stored output of {e['chapter']} has no report block equal to\n{expected}"
+    )
+
+
+def test_a_changed_stored_report_is_detected():
+    e = CATALOGUE["bensid-ex2.2-point"]
+    good = W._report_text(e, W.check(e["id"]))
+    outputs = _checked_outputs(e["chapter"])
+    assert good in outputs
+    tampered = good.replace("computed    : (5/2, 3/8)", "computed    : (5/2, 0.375)")
+    assert tampered != good and tampered not in outputs
 
 
 def test_unknown_id_suggests_close_ids():
@@ -350,7 +394,7 @@ def test_a_failing_expression_names_its_entry(temporary_catalogue):
 
 def test_report_fails_when_the_catalogue_verdict_is_wrong(temporary_catalogue):
     temporary_catalogue([_entry(text_value=[-25])])
-    with pytest.raises(AssertionError, match="the catalogue says 'agrees'"):
+    with pytest.raises(AssertionError, match="does not agree exactly with the text's"):
         W.report("notes-test-entry", [-24])
 
 
@@ -358,5 +402,5 @@ def test_report_fails_on_an_inconsistent_erratum(temporary_catalogue):
     erratum = {"kind": "misprint", "correct": [-24], "note": "n", "evidence": "[-23]", "evidence_note": "e"}
     temporary_catalogue([_entry(text_value=[-25], erratum=erratum)])
     assert W.check("notes-test-entry")["consistent"] is False
-    with pytest.raises(AssertionError, match="the erratum is inconsistent"):
+    with pytest.raises(AssertionError, match=r"is not the erratum's correct value \(-24\) \(evidence \(-23\)\)"):
         W.report("notes-test-entry", [-24])

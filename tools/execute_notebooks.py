@@ -2,7 +2,7 @@
 """Execute chapter notebooks and store them in normalised form.
 
 After execution only the outputs of cells marked ``# NBVAL_CHECK_OUTPUT`` are kept (they are what
-nbval compares); every other output is dropped so that the notebooks stay small and their diffs
+nbval compares), with consecutive pieces of printed text merged; every other output is dropped so that the notebooks stay small and their diffs
 reviewable. Execution counts are renumbered 1, 2, ... over the kept cells, kernel and language
 metadata are fixed, and the JSON is written with sorted keys and one-space indentation.
 
@@ -31,6 +31,23 @@ def is_checked(cell) -> bool:
     return cell.cell_type == "code" and cell.source.lstrip().startswith(MARK)
 
 
+def coalesce_streams(outputs):
+    """Merge consecutive stream outputs of the same stream: how the kernel splits printed text into
+    messages depends on timing, and the stored form must not."""
+    merged = []
+    for out in outputs:
+        if (
+            merged
+            and out.get("output_type") == "stream"
+            and merged[-1].get("output_type") == "stream"
+            and merged[-1].get("name") == out.get("name")
+        ):
+            merged[-1]["text"] = "".join(merged[-1]["text"]) + "".join(out["text"])
+        else:
+            merged.append(out)
+    return merged
+
+
 def normalise(nb):
     """Keep outputs of checked cells only, renumber them, fix metadata (in place)."""
     nb.metadata = {
@@ -47,6 +64,7 @@ def normalise(nb):
             if is_checked(cell):
                 count += 1
                 cell.execution_count = count
+                cell.outputs = coalesce_streams(cell.outputs)
                 for out in cell.outputs:
                     if "execution_count" in out:
                         out["execution_count"] = count
