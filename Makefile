@@ -42,6 +42,8 @@ grade: $(STAMP)
 benchmarks: $(STAMP)
 	$(PY) benchmarks/evaluate.py
 	$(PY) benchmarks/widget_frames.py
+	$(PY) benchmarks/symbolic_timings.py
+	$(PY) benchmarks/chapter_times.py
 	$(PY) benchmarks/grading_throughput.py
 
 clean:

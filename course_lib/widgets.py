@@ -38,6 +38,7 @@ import html
 import itertools
 import math
 import os
+import time
 import warnings
 import weakref
 
@@ -68,6 +69,9 @@ __all__ = [
 ]
 
 PICK_RADIUS = 12  # CSS pixels around a handle that start a drag
+MIN_FRAME_S = 0.02  # while playing or dragging, at most one frame per 20 ms is drawn
+READOUT_S = 0.2  # ... and the readout and the controls are refreshed at most every 0.2 s (always at the end)
+_NEVER_MS = 10**9  # the Play widget's own step interval: never (the kernel times the frames)
 CURVE_SAMPLES = 200
 
 # Default data, all from the source texts.
@@ -348,12 +352,22 @@ class Explorer:
     title = ""
     figsize = (5.6, 3.8)
     play_steps = 100
-    play_interval = 80
+    play_interval = 33
 
     def __init__(self, state):
         self._uid = next(_ids)
         self._quiet = 0
         self._drag = None
+        self._animating = False  # a drag or Play is running: frames are drawn at once
+        self._playing = False
+        self._play_timer = None
+        self._pending_frame = None
+        self._last_frame = 0.0
+        self._readout_pending = None
+        self._last_readout = 0.0
+        self._sync_pending = False
+        self._last_sync = 0.0
+        self._frame_interval = self.play_interval
         self._state = {}
         self._derived = {}
         normalized = {}
@@ -450,10 +464,22 @@ class Explorer:
         self._derived = derived
         self._after_change(changed)
         self._draw(changed)
-        self._sync()
+        self._sync_throttled()
         self.message.value = self._note()
-        self.canvas.draw_idle()
+        self._redraw()
         return self
+
+    def _sync_throttled(self):
+        """Set the controls from the state; while an animation or a drag runs, at most every
+        ``READOUT_S`` (a slider whose readout changes makes the browser lay the explorer out again,
+        which costs more than the frame), and always at the end."""
+        now = time.perf_counter()
+        if self._animating and now - self._last_sync < READOUT_S:
+            self._sync_pending = True
+            return
+        self._last_sync = now
+        self._sync_pending = False
+        self._sync()
 
     def reset(self):
         """Restore the initial state."""
@@ -471,6 +497,10 @@ class Explorer:
     def close(self):
         """Close the widgets and forget the explorer."""
         _live.pop(self._uid, None)
+        for timer in (self._play_timer, self._pending_frame):
+            if timer is not None:
+                timer.stop()
+        self._play_timer = self._pending_frame = None
 
         def close(w):
             for child in getattr(w, "children", ()):
@@ -564,7 +594,9 @@ class Explorer:
         return s
 
     def _slider_moved(self, name, value, step):
-        if self._quiet:
+        if self._quiet or self._playing:
+            # while Play runs the sliders follow the animation; what comes back from them is the
+            # front end echoing (and snapping) an earlier frame's value, not a user's move
             return
         current = self._state.get(name)
         if _within_half_step(current, value, step):
@@ -593,14 +625,102 @@ class Explorer:
         return c
 
     def _play(self, steps=None, interval=None):
+        """The Play control. Its buttons start and stop the animation, but the frames are timed here, in
+        the kernel: a Play widget stepping itself waits for the kernel to acknowledge each step before
+        it sends the next, which caps the animation at the round-trip rate (about 15 steps per second
+        in JupyterLab on a small machine)."""
         import ipywidgets as W
 
-        p = W.Play(value=0, min=0, max=steps or self.play_steps, step=1, interval=interval or self.play_interval,
+        self._frame_interval = interval or self.play_interval
+        p = W.Play(value=0, min=0, max=steps or self.play_steps, step=1, interval=_NEVER_MS,
                    description="play", repeat=True, show_repeat=False)
         p.add_class("explorer-play")
         p.observe(lambda ch: self._played(ch["new"]), "value")
+        p.observe(lambda ch: self._set_playing(bool(ch["new"])), "playing")
         self.controls["play"] = p
         return p
+
+    def _set_playing(self, playing):
+        self._playing = playing
+        if playing:
+            if self._play_timer is None:
+                self._play_timer = self.canvas.new_timer(interval=self._frame_interval)
+                self._play_timer.add_callback(self._tick)
+            self._animating = True
+            self._play_timer.start()
+        else:
+            if self._play_timer is not None:
+                self._play_timer.stop()
+            self._animating = self._drag is not None
+            self._finish_frame()
+
+    def _tick(self):
+        """One animation step (called by the kernel-side timer while Play runs)."""
+        p = self.controls["play"]
+        if not p.playing:
+            self._set_playing(False)
+            return
+        k = p.value + p.step
+        if k > p.max:
+            if not p.repeat:
+                p.playing = False
+                return
+            k = p.min
+        p.value = k
+
+    def _redraw(self):
+        """Show the new state: while an animation or a drag runs, draw at once (at most one frame per
+        ``MIN_FRAME_S``, the last state always drawn); otherwise let the browser ask for the frame."""
+        if not self._animating:
+            self.canvas.draw_idle()
+            return
+        now = time.perf_counter()
+        wait = self._last_frame + MIN_FRAME_S - now
+        if wait <= 0:
+            self._last_frame = now
+            self._push_frame()
+        elif self._pending_frame is None:
+            timer = self.canvas.new_timer(interval=max(1, int(wait * 1000)))
+            timer.single_shot = True
+            timer.add_callback(self._deferred_frame)
+            self._pending_frame = timer
+            timer.start()
+
+    def _deferred_frame(self):
+        self._pending_frame = None
+        self._last_frame = time.perf_counter()
+        self._flush_readout(force=False)
+        self._push_frame()
+
+    def _push_frame(self):
+        """Draw and send the frame now, as a full image: frames sent without waiting for the browser
+        to ask may be skipped by it (it shows the newest image), so none may depend on the previous
+        one, as ipympl's "diff" images do."""
+        self.canvas._force_full = True
+        self.canvas.draw()
+
+    def _show_readout(self, html):
+        """Set the readout; while an animation or a drag runs, at most every ``READOUT_S`` (the text
+        is the part of a frame that costs the browser most), the last one shown at the end."""
+        self._readout_pending = html
+        self._flush_readout(force=not self._animating)
+
+    def _flush_readout(self, force=True):
+        if self._readout_pending is None:
+            return
+        now = time.perf_counter()
+        if force or now - self._last_readout >= READOUT_S:
+            self._last_readout = now
+            html, self._readout_pending = self._readout_pending, None
+            self.readout.value = html
+
+    def _finish_frame(self):
+        """After an animation or a drag: the last controls (always: a slider may still show a value
+        it echoed during the animation), readout and frame."""
+        self._sync_pending = False
+        self._sync()
+        self._flush_readout()
+        self._redraw()
 
     def _played(self, k):
         if self._quiet:
@@ -722,6 +842,7 @@ class Explorer:
         if hit is not None:
             _, name, index, ax = hit
             self._drag = (name, index, ax)
+            self._animating = True
 
     def _on_motion(self, event):
         if self._drag is None or event.x is None or event.y is None:
@@ -736,8 +857,10 @@ class Explorer:
     def _on_release(self, event):
         if self._drag is not None:
             self._drag = None
+            play = self.controls.get("play")
+            self._animating = play is not None and self._play_timer is not None and bool(play.playing)
             self._fit_views()
-            self.canvas.draw_idle()
+            self._finish_frame()
 
     def _coordinate(self, value):
         """A dragged coordinate: exact on the snap grid when snapping, a float otherwise."""
@@ -966,7 +1089,7 @@ class CasteljauExplorer(_PointsMixin, Explorer):
                 f"<b>C(t) = <span class='explorer-point'>{_esc(_text(d['point'], exact))}</span></b>"
                 f"{_esc(_approx(d['point'], exact))}"
                 f"{'' if level == n else ' (shown at level ' + str(n) + ')'}</div>")
-        self.readout.value = head + _table(rows, caption="levels b<sub>i</sub><sup>r</sup>(t)")
+        self._show_readout(head + _table(rows, caption="levels b<sub>i</sub><sup>r</sup>(t)"))
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -1123,13 +1246,13 @@ class SubdivisionExplorer(_PointsMixin, Explorer):
         A["split"].set_data([split[0]], [split[1]])
         exact = is_exact_array(d["left"])
         count = len(d["left_pieces"]) + len(d["right_pieces"])
-        self.readout.value = (
+        self._show_readout((
             f"<div style='font-family:sans-serif'>τ = {_esc(_text(s['tau']))}, depth {s['depth']}: "
             f"{count} polygons<br>split point C(τ) = <b class='explorer-point'>{_esc(_text(d['right'][0], exact))}</b>"
             f"{_esc(_approx(d['right'][0], exact))}</div>"
             + _table([["left", _esc(_text(d["left"], exact))], ["right", _esc(_text(d["right"], exact))]],
                      caption="control points of the two halves")
-        )
+        ))
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -1264,12 +1387,12 @@ class ElevationExplorer(_PointsMixin, Explorer):
         E = to_float(d["elevated"])
         A["elevated"].set_data(E[:, 0], E[:, 1])
         n = len(P) - 1
-        self.readout.value = (
+        self._show_readout((
             f"<div style='font-family:sans-serif'>degree {n} elevated {s['times']} time(s) to degree "
             f"<b class='explorer-point'>{n + s['times']}</b></div>"
             "<div style='max-height:300px;overflow:auto;font-family:monospace;font-size:12px'>"
             + self._points_readout(d["elevated"], "P*").replace(", P*", "<br>P*") + "</div>"
-        )
+        ))
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -1507,13 +1630,13 @@ class DerivativeExplorer(_PointsMixin, Explorer):
         else:
             ktext = f"{float(k):.4g}"
         kind = "rational" if s["weights"] is not None else "polynomial"
-        self.readout.value = (
+        self._show_readout((
             f"<div style='font-family:sans-serif;font-size:13px'>{kind} curve of degree {d['degree']}, "
             f"t = {_esc(_text(s['t']))}<br>C(t) = <b class='explorer-point'>{_esc(_text(d['point'], exact))}</b>"
             f"{_esc(_approx(d['point'], exact))}"
             f"<br>C'(t) = <b>{_esc(_text(d['velocity'], exact))}</b> (drawn as C'(t)/{n} on the curve)"
             f"<br>κ(t) = {_esc(ktext)}</div>"
-        )
+        ))
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -1643,7 +1766,7 @@ class WeightsExplorer(_PointsMixin, Explorer):
         self.weight_box = W.VBox([])
         self._weight_sliders = []
         self._rebuild_weight_sliders()
-        self._play(steps=100, interval=100)
+        self._play(steps=100, interval=33)
         self.presets = {}
         for label in ("circle", "Bensid 3.2", "parabola", "hyperbola"):
             b = W.Button(description=label, layout=W.Layout(width="auto"))
@@ -1718,11 +1841,11 @@ class WeightsExplorer(_PointsMixin, Explorer):
             f"<br>conic: <b class='explorer-conic'>{_esc(d['conic'])}</b> "
             f"(w<sub>0</sub>w<sub>2</sub>/w<sub>1</sub><sup>2</sup> = {_esc(_text(d['shape_factor']))})"
         )
-        self.readout.value = (
+        self._show_readout((
             f"<div style='font-family:sans-serif'>C(1/2) = <b class='explorer-point'>"
             f"{_esc(_text(d['shoulder'], _is_exact_value(d['shoulder'])))}</b>{conic}<br>"
             f"{self._points_readout(s['points'])}</div>" + _table(rows, caption="weights")
-        )
+        ))
 
     def _sync_controls(self):
         for slider, v in zip(self._weight_sliders, self._state["weights"]):
@@ -2016,7 +2139,7 @@ class BasisExplorer(Explorer):
         rows = [[f"N<sub>{k},{dgr}</sub>(t)", _esc(_text(v, exact))] for k, v in enumerate(d["at_t"]) if v != 0]
         total = sum(d["at_t"]) if len(d["at_t"]) else 0
         dom = "none (too few knots)" if d["domain"] is None else f"[{_text(d['domain'][0])}, {_text(d['domain'][1])}]"
-        self.readout.value = (
+        self._show_readout((
             f"<div style='font-family:sans-serif;font-size:13px'>knots <span class='explorer-knots'>"
             f"({_esc(self._knot_text(U))})</span>, degree {dgr}, {N.shape[1]} basis functions<br>"
             f"domain [t<sub>{dgr}</sub>, t<sub>{len(U) - 1 - dgr}</sub>] = {_esc(dom)}<br>"
@@ -2024,7 +2147,7 @@ class BasisExplorer(Explorer):
             f"[{_esc(_text(U[i]))}, {_esc(_text(U[i + dgr + 1]))})<br>"
             f"at t = {_esc(_text(s['t']))}: sum = <b class='explorer-point'>{_esc(_text(total, exact))}</b></div>"
             + _table(rows)
-        )
+        ))
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -2264,7 +2387,7 @@ class DeBoorExplorer(_SplineMixin, Explorer):
             A["point"].set_data([pt[0]], [pt[1]])
         else:
             A["point"].set_data([], [])
-        self.readout.value = self._table_html(d["table"])
+        self._show_readout(self._table_html(d["table"]))
 
     def _table_html(self, tab):
         s = self._state
@@ -2510,13 +2633,13 @@ class KnotInsertionExplorer(_SplineMixin, Explorer):
         if k is not None:
             note = (f"<br><span class='explorer-on-curve' style='color:#D55E00'>u has multiplicity {p_after} ≥ d = "
                     f"{s['degree']}: b̂<sub>{k}</sub> = B(u) lies on the curve.</span>")
-        self.readout.value = (
+        self._show_readout((
             f"<div style='font-family:sans-serif;font-size:13px'>insert u = {_esc(_text(s['value']))}, "
             f"{d['times_used']} time(s); B(u) = <b class='explorer-point'>{_esc(_text(d['point'], exact))}</b>"
             f"{_esc(_approx(d['point'], exact))}{note}<br>"
             f"new knots ({_esc(', '.join(_text(v) for v in U))})</div>"
             "<div style='font-family:monospace;font-size:12px;max-height:260px;overflow:auto'>" + "<br>".join(items) + "</div>"
-        )
+        ))
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -2726,13 +2849,13 @@ class NurbsExplorer(_PointsMixin, Explorer):
         wexact = is_exact_array(s["weights"])
         rows = [[f"w<sub>{i}</sub>", _esc(_text(v, wexact)), _esc(_text(p, is_exact_array(s['points'])))]
                 for i, (v, p) in enumerate(zip(s["weights"], s["points"]))]
-        self.readout.value = (
+        self._show_readout((
             f"<div style='font-family:sans-serif;font-size:13px'>t = {_esc(_text(s['t']))}: "
             f"B(t) = <b class='explorer-point'>{_esc(_text(pt, exact))}</b>{_esc(_approx(pt, exact))}, "
             f"x² + y² = {_esc(_text(radius2, exact))}<br>"
             f"knots ({_esc(', '.join(_text(v) for v in s['knots']))}), degree {s['degree']}</div>"
             + _table(rows, header=["", "weight", "point"])
-        )
+        ))
 
     def _sync_controls(self):
         c, s = self.controls, self._state

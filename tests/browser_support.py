@@ -478,6 +478,35 @@ def distinct_colours(img) -> int:
     return len(colours) if colours is not None else 1 << 16
 
 
+SYNTHETIC_DRAG = """
+async ([canvas, x0, y0, dx, dy, ms]) => {
+  // Mouse events as a real mouse sends them, one per display frame (requestAnimationFrame), on the
+  // canvas that ipympl listens to; positions are page (client) coordinates.
+  const top = canvas.parentElement.querySelectorAll('canvas');
+  const target = top[top.length - 1];
+  const fire = (type, x, y, buttons) => target.dispatchEvent(new MouseEvent(type, {
+    bubbles: true, cancelable: true, view: window, clientX: x, clientY: y, button: 0, buttons: buttons}));
+  fire('mouseenter', x0, y0, 0);
+  fire('mousemove', x0, y0, 0);
+  fire('mousedown', x0, y0, 1);
+  const start = performance.now();
+  let moves = 0;
+  await new Promise((done) => {
+    const step = (now) => {
+      const f = Math.min((now - start) / ms, 1);
+      fire('mousemove', x0 + dx * f, y0 + dy * f, 1);
+      moves += 1;
+      if (f < 1) { requestAnimationFrame(step); } else { done(); }
+    };
+    requestAnimationFrame(step);
+  });
+  const seconds = (performance.now() - start) / 1000;
+  fire('mouseup', x0 + dx, y0 + dy, 0);
+  return {moves: moves, seconds: seconds};
+}
+"""
+
+
 def frames(locator) -> int:
     return int(locator.evaluate("(c) => c.__frames || 0"))
 

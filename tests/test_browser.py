@@ -98,15 +98,18 @@ def frame_report(request):
     B.ARTIFACTS.mkdir(parents=True, exist_ok=True)
     (B.ARTIFACTS / "frame_rates.json").write_text(json.dumps(FRAME_RATES, indent=1))
     lines = ["", "browser frame rates (canvas images per second, Chromium + JupyterLab on this machine):"]
-    lines.append(f"  {'explorer':12s} {'play':>8s} {'drag':>8s}")
+    lines.append(f"  {'explorer':12s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s}")
     for kind in KINDS:
         if kind in FRAME_RATES:
             r = FRAME_RATES[kind]
-            lines.append(f"  {kind:12s} {r.get('play', float('nan')):8.1f} {r.get('drag', float('nan')):8.1f}")
+            lines.append(f"  {kind:12s} {r.get('play', float('nan')):8.1f} {r.get('drag', float('nan')):8.1f}"
+                         f" {r.get('moves', float('nan')):14.1f}")
     plays = [r["play"] for r in FRAME_RATES.values() if "play" in r]
     drags = [r["drag"] for r in FRAME_RATES.values() if "drag" in r]
     if plays and drags:
         lines.append(f"  {'median':12s} {sorted(plays)[len(plays) // 2]:8.1f} {sorted(drags)[len(drags) // 2]:8.1f}")
+    lines.append("  (elevation: Play shows one more elevation every 0.5 s by design; drag: the page moves the")
+    lines.append("   mouse once per display frame, ipympl passes at most one move per 33 ms to the kernel)")
     reporter = request.config.pluginmanager.get_plugin("terminalreporter")
     capture = request.config.pluginmanager.get_plugin("capturemanager")
     with capture.global_and_fixture_disabled():
@@ -267,7 +270,7 @@ def _drag_slider(session, explorer, dx=40):
     mouse.up()
 
 
-def _play(session, explorer, seconds=2.0):
+def _play(session, explorer, seconds=3.0):
     root, canvas = session.root(explorer), session.canvas(explorer)
     buttons = root.locator(".explorer-play button")
     assert buttons.count() >= 2, f"{explorer['kind']}: play widget without play/pause buttons"
@@ -280,7 +283,7 @@ def _play(session, explorer, seconds=2.0):
     return (f1 - f0) / dt
 
 
-def _drag(session, explorer, steps=24, pause=0.04):
+def _drag(session, explorer, steps=60):
     canvas = session.canvas(explorer)
     canvas.scroll_into_view_if_needed()
     handles = [h for h in session.describe() if h["uid"] == explorer["uid"]][0]["handles"]
@@ -297,15 +300,22 @@ def _drag(session, explorer, steps=24, pause=0.04):
     x0, y0 = box["x"] + h["x"], box["y"] + h["y"]
     mouse = session.page.mouse
     mouse.move(x0, y0)
-    f0 = B.frames(canvas)
     mouse.down()
-    t0 = time.monotonic()
-    for k in range(1, steps + 1):
-        mouse.move(x0 + dx * k / steps, y0 + dy * k / steps)
-        time.sleep(pause)
+    mouse.move(x0 + dx, y0 + dy, steps=steps)
     mouse.up()
-    dt = time.monotonic() - t0
-    return h, (B.frames(canvas) - f0) / dt
+    return {**h, "dx": dx, "dy": dy}
+
+
+def _drag_rate(session, explorer, handle, dx, dy, seconds=2.0):
+    """Frames per second while the page itself drags ``handle`` with one mouse event per display
+    frame (Playwright's own mouse waits for each event to be handled, so it cannot say how fast the
+    explorer follows a real mouse)."""
+    canvas = session.canvas(explorer)
+    box = canvas.bounding_box()
+    x0, y0 = box["x"] + handle["x"], box["y"] + handle["y"]
+    f0 = B.frames(canvas)
+    run = canvas.evaluate(f"(c) => ({B.SYNTHETIC_DRAG})([c, {x0}, {y0}, {dx}, {dy}, {seconds * 1000}])")
+    return (B.frames(canvas) - f0) / run["seconds"], run["moves"] / run["seconds"]
 
 
 def _check_drag_moved(session, explorer, handle):
@@ -380,12 +390,19 @@ def test_explorer_reacts_to_slider_play_and_drag(demo, kind):
     demo.shot(explorer, "2-play")
 
     explorer = [e for e in demo.describe() if e["uid"] == explorer["uid"]][0]
-    handle, fps_drag = _drag(demo, explorer)
-    _wait_change(demo, explorer, text2, img2, f"dragging {handle['name']}[{handle['index']}]")
+    handle = _drag(demo, explorer)
+    text3, img3 = _wait_change(demo, explorer, text2, img2, f"dragging {handle['name']}[{handle['index']}]")
     _check_drag_moved(demo, explorer, handle)
     demo.shot(explorer, "3-drag")
 
-    FRAME_RATES[kind] = {"play": round(fps_play, 2), "drag": round(fps_drag, 2)}
+    # the frame rate while dragging, with a mouse event per display frame; the handle goes back
+    explorer = [e for e in demo.describe() if e["uid"] == explorer["uid"]][0]
+    moved = [h for h in explorer["handles"] if (h["name"], h["index"]) == (handle["name"], handle["index"])][0]
+    B.settle(canvas)
+    fps_drag, moves = _drag_rate(demo, explorer, moved, -handle["dx"], -handle["dy"])
+    _wait_change(demo, explorer, text3, img3, "the page's own drag")
+
+    FRAME_RATES[kind] = {"play": round(fps_play, 2), "drag": round(fps_drag, 2), "moves": round(moves, 2)}
     assert fps_play > 0, f"{kind}: no frame drawn while playing"
     assert fps_drag > 0, f"{kind}: no frame drawn while dragging"
 

@@ -169,6 +169,72 @@ def test_play_moves_the_explorer(kind):
     assert any(not _same_data(before[k], after[k]) for k in before)
 
 
+@pytest.mark.parametrize("kind", ["casteljau", "deboor", "weights"])
+def test_play_is_timed_by_the_kernel(kind):
+    e = MAKERS[kind]()
+    play = e.controls["play"]
+    assert play.interval >= 10**9, "the front end must not step the Play widget itself"
+    play.playing = True
+    assert e._play_timer is not None and e._animating and e._playing
+    assert e._play_timer.interval == e._frame_interval <= 50
+    state0 = e.state()
+    k = play.value
+    e._tick()
+    state1 = e.state()
+    assert play.value == k + 1 and not all(_same_value(state0[n], state1[n]) for n in state0)
+    play.value = play.max
+    e._tick()
+    assert play.value == play.min, "Play repeats: after the last step comes the first"
+    play.playing = False
+    assert not e._animating and not e._playing
+
+
+def test_frames_are_pushed_at_most_every_min_frame_while_animating(monkeypatch):
+    e = W.casteljau_explorer()
+    drawn, idle = [], []
+    monkeypatch.setattr(e.canvas, "draw", lambda: drawn.append(e.canvas._force_full))
+    monkeypatch.setattr(e.canvas, "draw_idle", lambda: idle.append(1))
+    e.update(t=Q("0.3"))
+    assert idle and not drawn, "without an animation the browser asks for the frame"
+    e._animating = True
+    e._last_frame = 0.0
+    e.update(t=Q("0.4"))
+    assert drawn == [True], "a pushed frame is a full image (the browser may skip frames)"
+    e.update(t=Q("0.5"))
+    assert len(drawn) == 1 and e._pending_frame is not None, "the second frame within MIN_FRAME_S waits"
+    e.update(t=Q("0.6"))
+    assert e._pending_frame is not None and len(drawn) == 1, "one pending frame at most"
+    e._deferred_frame()
+    assert len(drawn) == 2 and e._pending_frame is None
+
+
+def test_readout_and_controls_catch_up_at_the_end_of_an_animation():
+    e = W.casteljau_explorer()
+    play = e.controls["play"]
+    play.playing = True
+    play.value = 10
+    play.value = 11  # within READOUT_S of the previous step: readout and slider wait
+    assert e._readout_pending is not None and e._sync_pending
+    assert "0.11" not in e.readout.value and e.controls["t"].value != pytest.approx(0.11)
+    play.playing = False
+    assert e._readout_pending is None and not e._sync_pending
+    assert e.controls["t"].value == pytest.approx(0.11)
+    assert "t = 11/100" in e.readout.value
+
+
+def test_slider_echoes_are_ignored_while_playing():
+    e = W.casteljau_explorer()
+    play = e.controls["play"]
+    play.playing = True
+    play.value = 40
+    t_playing = e.state()["t"]
+    e.controls["t"].value = 0.12  # what a front end sends back for an earlier frame
+    assert e.state()["t"] == t_playing
+    play.playing = False
+    e.controls["t"].value = 0.12  # a user's move after the animation
+    assert e.state()["t"] == Q("0.12")
+
+
 @pytest.mark.parametrize("kind", [k for k in MAKERS if k != "basis"])
 def test_dragging_moves_the_right_control_point(kind):
     e = MAKERS[kind]()
