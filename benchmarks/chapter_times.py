@@ -22,8 +22,12 @@ import nbformat
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
-def time_notebook(path: pathlib.Path):
-    """Return (wall seconds including kernel start, [(seconds, cell index, first line)])."""
+def time_notebook(path: pathlib.Path, details: dict | None = None):
+    """Return (wall seconds from kernel start to kernel shut down, [(seconds, cell index, first line)]).
+
+    ``details``, if given, receives ``start`` (kernel start-up), ``run`` (kernel start to the end of the
+    last cell) and ``shutdown`` (the kernel's shut down), in seconds.
+    """
     from nbclient import NotebookClient
 
     nb = nbformat.read(path, as_version=4)
@@ -31,6 +35,7 @@ def time_notebook(path: pathlib.Path):
     cells = []
     start = time.perf_counter()
     with client.setup_kernel():
+        ready = time.perf_counter()
         for index, cell in enumerate(nb.cells):
             if cell.cell_type != "code":
                 continue
@@ -38,7 +43,11 @@ def time_notebook(path: pathlib.Path):
             client.execute_cell(cell, index)
             lines = [ln for ln in cell.source.splitlines() if ln.strip() and not ln.startswith("#")]
             cells.append((time.perf_counter() - t0, index, (lines[0] if lines else cell.source.splitlines()[0])[:70]))
-    return time.perf_counter() - start, cells
+        last = time.perf_counter()
+    end = time.perf_counter()
+    if details is not None:
+        details.update(start=ready - start, run=last - start, shutdown=end - last)
+    return end - start, cells
 
 
 def main(argv=None):
@@ -47,18 +56,25 @@ def main(argv=None):
     ap.add_argument("--slowest", type=int, default=3, help="slowest cells listed per notebook")
     args = ap.parse_args(argv)
     files = args.files or sorted((ROOT / "solutions").glob("[0-9][0-9]_*/[0-9][0-9]_*.ipynb"))
-    totals = {}
+    totals, runs = {}, {}
     print(f"load average before: {os.getloadavg()[0]:.2f}")
+    print(f"{'notebook':34s} {'wall':>7s} {'run':>7s} {'cells':>7s} {'start':>6s} {'stop':>6s}  (seconds)")
     for path in files:
-        wall, cells = time_notebook(path)
+        d = {}
+        wall, cells = time_notebook(path, d)
         in_cells = sum(c[0] for c in cells)
-        totals[path.parent.name] = wall
-        print(f"{path.parent.name:34s} wall {wall:6.1f} s   in cells {in_cells:6.1f} s   ({len(cells)} code cells)")
+        totals[path.parent.name], runs[path.parent.name] = wall, d["run"]
+        print(f"{path.parent.name:34s} {wall:7.1f} {d['run']:7.1f} {in_cells:7.1f} {d['start']:6.2f} {d['shutdown']:6.2f}"
+              f"  ({len(cells)} code cells)")
         for seconds, index, first in sorted(cells, reverse=True)[: args.slowest]:
             print(f"    {seconds:6.2f} s  cell {index:3d}  {first}")
-    first_five = sum(v for k, v in totals.items() if k[:2] in {"00", "01", "02", "03", "04"})
-    nine = sum(v for k, v in totals.items() if k[:2].isdigit() and int(k[:2]) <= 8)
-    print(f"chapters 00-04: {first_five:.1f} s   chapters 00-08: {nine:.1f} s   (wall, kernel start included)")
+
+    def part(values, last):
+        return sum(v for k, v in values.items() if k[:2].isdigit() and int(k[:2]) <= last)
+
+    print("wall = kernel start to kernel shut down; run = kernel start to the end of the last cell")
+    print(f"chapters 00-04: wall {part(totals, 4):.1f} s, run {part(runs, 4):.1f} s")
+    print(f"chapters 00-08: wall {part(totals, 8):.1f} s, run {part(runs, 8):.1f} s")
     print(f"load average after: {os.getloadavg()[0]:.2f}")
     return 0
 

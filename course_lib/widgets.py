@@ -69,7 +69,7 @@ __all__ = [
 ]
 
 PICK_RADIUS = 12  # CSS pixels around a handle that start a drag
-MIN_FRAME_S = 0.02  # while playing or dragging, at most one frame per 20 ms is drawn
+MIN_FRAME_S = 0.033  # while playing or dragging, at most one frame per 33 ms is drawn (ipympl passes mouse moves at that rate)
 READOUT_S = 0.2  # ... and the readout and the controls are refreshed at most every 0.2 s (always at the end)
 _NEVER_MS = 10**9  # the Play widget's own step interval: never (the kernel times the frames)
 CURVE_SAMPLES = 200
