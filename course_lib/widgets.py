@@ -857,8 +857,7 @@ class Explorer:
     def _on_release(self, event):
         if self._drag is not None:
             self._drag = None
-            play = self.controls.get("play")
-            self._animating = play is not None and self._play_timer is not None and bool(play.playing)
+            self._animating = self._playing
             self._fit_views()
             self._finish_frame()
 
@@ -1670,8 +1669,10 @@ def derivative_explorer(points=None, weights=None, t=0.3):
     figure 2.13, Bensid théorème 2.1). With ``weights`` the curve is rational and the derivative
     comes from :func:`course_lib.rational.rational_derivatives` (Bensid théorème 3.1); its
     hodograph is not a Bézier curve of degree n - 1, so only its curve is drawn. The readout prints
-    :math:`C(t)`, :math:`C'(t)` and :math:`\kappa(t)` (:func:`course_lib.bezier.curvature`,
-    :func:`course_lib.rational.rational_curvature`), exactly for exact input.
+    :math:`C(t)` and :math:`C'(t)`, exactly for exact input, and :math:`\kappa(t)` as a decimal
+    (:func:`course_lib.bezier.curvature`, :func:`course_lib.rational.rational_curvature` on the float
+    points: the exact value is a square root that is slow to simplify at every frame; call those
+    functions with exact input to get it).
 
     Parameters
     ----------

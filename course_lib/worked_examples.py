@@ -658,6 +658,8 @@ def report(example_id: str, computed) -> None:
     AssertionError
         If ``computed`` holds floating-point numbers, if its verdict (agrees / erratum) differs from
         the catalogue's, or if for an erratum it is not the correct value or the evidence disagrees.
+    KeyError
+        For an unknown id.
 
     Notes
     -----
@@ -665,8 +667,6 @@ def report(example_id: str, computed) -> None:
     catalogue's own value (its ``compute`` expression, evaluated by :func:`compute`) is checked once,
     against the stored notebook outputs, by the test suite; the notebook does not evaluate the
     catalogue expression a second time.
-    KeyError
-        For an unknown id.
 
     Examples
     --------

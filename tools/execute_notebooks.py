@@ -2,9 +2,10 @@
 """Execute chapter notebooks and store them in normalised form.
 
 After execution only the outputs of cells marked ``# NBVAL_CHECK_OUTPUT`` are kept (they are what
-nbval compares), with consecutive pieces of printed text merged; every other output is dropped so that the notebooks stay small and their diffs
-reviewable. Execution counts are renumbered 1, 2, ... over the kept cells, kernel and language
-metadata are fixed, and the JSON is written with sorted keys and one-space indentation.
+nbval compares), with consecutive pieces of printed text merged; every other output is dropped so
+that the notebooks stay small and their diffs reviewable. Execution counts are renumbered 1, 2, ...
+over the kept cells, kernel and language metadata are fixed, and the JSON is written with sorted
+keys and one-space indentation.
 
     python tools/execute_notebooks.py solutions/02_de_casteljau/02_de_casteljau.ipynb
     python tools/execute_notebooks.py --all            # every solutions/NN_*/NN_*.ipynb
