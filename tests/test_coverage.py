@@ -75,54 +75,52 @@ def _cited(ref: str, source: str) -> bool:
 # headings, numbered items and figures as they appear in the texts
 # --------------------------------------------------------------------------------------------------
 
-def _items_notes(source: str) -> set:
+def _scan(source: str, rules) -> set:
+    """Labels of the lines of ``source`` that match a rule: ``rules`` is a list of (regex, flags,
+    label) where ``label`` makes the item's name from the match."""
     found = set()
     for line in source.splitlines():
-        if re.match(r"^## Chapter 2\s*$", line):
-            found.add("Notes §2")
-        m = re.match(r"^## (2\.\d+) ", line)
-        if m:
-            found.add(f"Notes §{m.group(1)}")
-        m = re.match(r"^Figure (2\.\d+):", line)
-        if m:
-            found.add(f"Notes figure {m.group(1)}")
+        for pattern, flags, label in rules:
+            m = re.match(pattern, line, flags)
+            if m:
+                found.add(label(m))
     return found
+
+
+NOTES_RULES = [
+    (r"^## Chapter 2\s*$", 0, lambda m: "Notes §2"),
+    (r"^## (2\.\d+) ", 0, lambda m: f"Notes §{m.group(1)}"),
+    (r"^Figure (2\.\d+):", 0, lambda m: f"Notes figure {m.group(1)}"),
+]
+BENITEZ_RULES = [
+    (r"^(\d(?:\.\d)?) [A-ZÁÉÍÓÚ]", 0, lambda m: f"Benítez §{m.group(1)}"),
+    (r"^Problema (\d+)", 0, lambda m: f"Benítez Problema {m.group(1)}"),
+    (r"^Figura (\d+):", 0, lambda m: f"Benítez figura {m.group(1)}"),
+]
+BENSID_RULES = [
+    (r"^(?:(\d\.\d(?:\.\d)?) \S|\S.* (\d\.\d\.\d)\s*$)", 0, lambda m: f"Bensid §{m.group(1) or m.group(2)}"),
+    (r"^(exemple|théorème|lemme|corollaire|définition|remarque) (\d+(?:\.\d+)?)\b", re.IGNORECASE,
+     lambda m: f"Bensid {m.group(1).lower()} {m.group(2)}"),
+    (r"^figure (\d\.\d)\b", re.IGNORECASE, lambda m: f"Bensid figure {m.group(1)}"),
+    (r"^\s*(Introduction|Conclusion)\s*$", 0, lambda m: f"Bensid {m.group(1)}"),
+]
+
+
+def _items_notes(source: str) -> set:
+    return _scan(source, NOTES_RULES)
 
 
 def _items_benitez(source: str) -> set:
-    found = set()
-    for line in source.splitlines():
-        m = re.match(r"^(\d(?:\.\d)?) [A-ZÁÉÍÓÚ]", line)
-        if m:
-            found.add(f"Benítez §{m.group(1)}")
-        m = re.match(r"^Problema (\d+)", line)
-        if m:
-            found.add(f"Benítez Problema {m.group(1)}")
-        m = re.match(r"^Figura (\d+):", line)
-        if m:
-            found.add(f"Benítez figura {m.group(1)}")
-    return found
+    return _scan(source, BENITEZ_RULES)
 
 
 def _items_bensid(source: str) -> set:
-    found = set()
-    for line in source.splitlines():
-        if line.startswith("|"):  # the table of contents also numbers the sections whose heading is lost
-            for number in re.findall(r"(?<![\d.])([1-6]\.\d(?:\.\d)?)(?![\d.])", line):
-                found.add(f"Bensid §{number}")
-            continue
-        m = re.match(r"^(\d\.\d(?:\.\d)?) \S", line) or re.match(r"^\S.* (\d\.\d\.\d)\s*$", line)
-        if m:
-            found.add(f"Bensid §{m.group(1)}")
-        m = re.match(r"^(exemple|théorème|lemme|corollaire|définition|remarque) (\d+(?:\.\d+)?)\b", line, re.IGNORECASE)
-        if m:
-            found.add(f"Bensid {m.group(1).lower()} {m.group(2)}")
-        m = re.match(r"^figure (\d\.\d)\b", line, re.IGNORECASE)
-        if m:
-            found.add(f"Bensid figure {m.group(1)}")
-        if line.strip() in ("Introduction", "Conclusion"):
-            found.add(f"Bensid {line.strip()}")
-    return found
+    # the table of contents ("| ... |" lines) also numbers the sections whose heading is lost
+    toc = [line for line in source.splitlines() if line.startswith("|")]
+    found = {f"Bensid §{number}" for line in toc
+             for number in re.findall(r"(?<![\d.])([1-6]\.\d(?:\.\d)?)(?![\d.])", line)}
+    body = "\n".join(line for line in source.splitlines() if not line.startswith("|"))
+    return found | _scan(body, BENSID_RULES)
 
 
 ITEMS = {"Notes": _items_notes, "Benítez": _items_benitez, "Bensid": _items_bensid}
