@@ -10,7 +10,9 @@ For the de Casteljau and the de Boor explorers, with 4 to 10 control points (exa
   the browser (the diff against the previous frame, PNG-encoded);
 * ``render``: the Agg rendering alone (measured in a second pass), so ``draw - render`` is the image;
 * ``cpu``: median CPU time of this process per frame (``time.process_time``), which other processes on a
-  busy machine do not inflate the way they inflate the wall-clock figures.
+  busy machine do not inflate the way they inflate the wall-clock figures;
+* ``anim``: one frame as Play and a drag make it (``update`` while an animation runs: compute, draw and
+  push the full image at once, no frame held back by ``MIN_FRAME_S``), measured in a third pass.
 
 The canvas is set up as with a connected JupyterLab (``syncing_data_url = False``: ipympl stops
 re-encoding a full data URL once a front end has said it is there). Target: median frame <= 20 ms.
@@ -95,11 +97,22 @@ def measure(make, t_range, frames):
         t0 = time.perf_counter()
         FigureCanvasAgg.draw(e.canvas)
         render.append(time.perf_counter() - t0)
+    anim = []
+    e._animating, min_frame = True, W.MIN_FRAME_S
+    W.MIN_FRAME_S = 0.0
+    try:
+        for t in ts:
+            t0 = time.perf_counter()
+            e.update(t=round(float(t), 3))
+            anim.append(time.perf_counter() - t0)
+    finally:
+        W.MIN_FRAME_S = min_frame
+        e._animating = False
     n = len(e.points)
     e.close()
     ms = lambda xs: 1000 * statistics.median(xs)
     p90 = 1000 * sorted(frame)[int(0.9 * (len(frame) - 1))]
-    return n, ms(frame), p90, ms(update), ms(draw), ms(render), ms(cpu)
+    return n, ms(frame), p90, ms(update), ms(draw), ms(render), ms(cpu), ms(anim)
 
 
 def main(argv=None):
@@ -111,16 +124,17 @@ def main(argv=None):
     print(f"explorer frame times, {args.frames} frames per case, {os.cpu_count()} CPUs, load average "
           f"{load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f}; figure {width}x{height} in at 100 dpi, "
           f"{W.CURVE_SAMPLES} curve samples")
-    head = f"{'case':44s} {'n+1':>4s} {'frame':>7s} {'p90':>7s} {'update':>7s} {'draw':>7s} {'render':>7s} {'cpu':>7s}  (ms)"
+    head = f"{'case':44s} {'n+1':>4s} {'frame':>7s} {'p90':>7s} {'update':>7s} {'draw':>7s} {'render':>7s} {'cpu':>7s} {'anim':>7s}  (ms)"
     print(head)
     print("-" * len(head))
     worst, worst_cpu = 0.0, 0.0
     for name, make, t_range in cases():
-        n, frame, p90, update, draw, render, cpu = measure(make, t_range, args.frames)
-        worst, worst_cpu = max(worst, frame), max(worst_cpu, cpu)
-        flag = "" if frame <= TARGET_MS else "  > target"
-        print(f"{name:44s} {n:4d} {frame:7.1f} {p90:7.1f} {update:7.1f} {draw:7.1f} {render:7.1f} {cpu:7.1f}{flag}")
-    print(f"target: median frame <= {TARGET_MS:.0f} ms; worst median here {worst:.1f} ms wall clock "
+        n, frame, p90, update, draw, render, cpu, anim = measure(make, t_range, args.frames)
+        worst, worst_cpu = max(worst, frame, anim), max(worst_cpu, cpu)
+        flag = "" if max(frame, anim) <= TARGET_MS else "  > target"
+        print(f"{name:44s} {n:4d} {frame:7.1f} {p90:7.1f} {update:7.1f} {draw:7.1f} {render:7.1f} {cpu:7.1f}"
+              f" {anim:7.1f}{flag}")
+    print(f"target: median frame <= {TARGET_MS:.0f} ms; worst median here (frame or anim) {worst:.1f} ms wall clock "
           f"({'met' if worst <= TARGET_MS else 'not met'}), {worst_cpu:.1f} ms of CPU time "
           f"({'met' if worst_cpu <= TARGET_MS else 'not met'})")
     return 0

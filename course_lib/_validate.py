@@ -155,8 +155,13 @@ def as_points(points, name: str = "points", *, min_points: int = 1, max_ndim: in
         Shape ``(n + 1,)`` or ``(n + 1, dim)``; ``dtype=object`` of sympy numbers when every entry is
         exact, ``float64`` otherwise.
     """
-    if isinstance(points, (str, bytes)) or points is None or np.isscalar(points) or isinstance(points, sympy.Basic):
+    if (isinstance(points, (str, bytes)) or points is None or np.isscalar(points) or isinstance(points, sympy.Basic)
+            or (isinstance(points, np.ndarray) and points.ndim == 0)):
         raise TypeError(f"{name} must be a sequence of points (one row per point); got {_describe(points)}.")
+    if (isinstance(points, np.ndarray) and points.dtype.kind == "f"
+            and (points.ndim == 1 or (points.ndim == 2 and max_ndim >= 2 and points.shape[1] > 0))
+            and max(min_points, 1) <= len(points) and np.isfinite(points).all()):
+        return points.astype(float)  # a valid float array, checked at once (the loop below finds the errors)
     if isinstance(points, np.ndarray):
         rows = list(points)
     else:

@@ -266,24 +266,33 @@ _CANVAS_CLASS = None
 
 
 def _canvas_class():
-    """The ipympl canvas, with frame images compressed quickly (made once, on first use)."""
+    """The ipympl canvas, with frame images compressed quickly and no pointer coordinates sent to a
+    hidden footer (made once, on first use)."""
     global _CANVAS_CLASS
     if _CANVAS_CLASS is not None:
         return _CANVAS_CLASS
-    import io
-
     from ipympl.backend_nbagg import Canvas
-    from PIL import Image
 
     class ExplorerCanvas(Canvas):
-        """ipympl's canvas widget; each frame's PNG uses zlib level 1 instead of 6.
+        """ipympl's canvas widget with a cheaper PNG for each frame (see :func:`_png`).
 
         The protocol is ipympl's: after a redraw the front end receives either the full image or,
-        when nothing is transparent, a "diff" image in which unchanged pixels are 0. At the default
-        compression the PNG encoding of a 640 x 420 frame costs more than drawing the figure; level 1
-        is several times faster for a slightly larger message. Falls back to the inherited method
-        if the canvas lacks the expected attributes.
+        when nothing is transparent, a "diff" image in which unchanged pixels are 0. Pillow's PNG
+        encoder chooses a row filter by trying all five, which for a 560 x 380 frame costs more than
+        drawing the figure (7 ms against 4.5, at zlib level 1); unfiltered rows compress as well on
+        these flat images, in about 2 ms.
+        Falls back to the inherited method if the canvas lacks the expected attributes. While the
+        footer is hidden, the toolbar's messages (the pointer's coordinates after each mouse move)
+        are not sent.
         """
+
+        def send_json(self, content):
+            # matplotlib's toolbar puts the pointer's coordinates in the canvas's footer after every
+            # mouse move; the explorers hide the footer, so that message (one more widget update for
+            # the browser per move, during a drag as often as the frames) would go nowhere.
+            if content.get("type") == "message" and not self.footer_visible:
+                return
+            super().send_json(content)
 
         def get_diff_image(self):
             try:
@@ -300,13 +309,46 @@ def _canvas_class():
             self._last_buff = words.copy()
             self._force_full = False
             self._png_is_old = False
-            with io.BytesIO() as out:
-                Image.fromarray(np.ascontiguousarray(frame).view(np.uint8).reshape(*frame.shape, 4)).save(
-                    out, format="png", compress_level=1)
-                return out.getvalue()
+            return _png(frame.view(np.uint8).reshape(*frame.shape, 4))
 
     _CANVAS_CLASS = ExplorerCanvas
     return ExplorerCanvas
+
+
+def _png(pixels, level=1):
+    """PNG bytes of an 8-bit RGB or RGBA image, every row unfiltered, zlib at ``level``.
+
+    PNG layout (ISO/IEC 15948): the signature, an IHDR chunk (width, height, bit depth 8, colour
+    type 2 for RGB or 6 for RGBA, no interlace), one IDAT chunk holding the zlib stream of the
+    rows, each preceded by its filter type 0, and IEND; each chunk is its length, type, data and
+    the CRC-32 of type and data.
+
+    Parameters
+    ----------
+    pixels : ndarray of uint8, shape (height, width, 3) or (height, width, 4)
+    level : int, zlib compression level 0..9
+
+    >>> data = _png(np.zeros((1, 2, 3), dtype=np.uint8))
+    >>> data[:8], data[12:16], data[-8:-4]
+    (b'\\x89PNG\\r\\n\\x1a\\n', b'IHDR', b'IEND')
+    """
+    import struct
+    import zlib
+
+    pixels = np.asarray(pixels)
+    if pixels.dtype != np.uint8 or pixels.ndim != 3 or pixels.shape[2] not in (3, 4) or 0 in pixels.shape[:2]:
+        raise ValueError("A PNG frame must be a non-empty uint8 array of shape (height, width, 3 or 4); "
+                         f"got dtype {pixels.dtype} and shape {pixels.shape}.")
+    height, width, channels = pixels.shape
+    rows = np.zeros((height, 1 + width * channels), dtype=np.uint8)
+    rows[:, 1:] = pixels.reshape(height, width * channels)
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    header = struct.pack(">IIBBBBB", width, height, 8, 2 if channels == 3 else 6, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(rows, level))
+            + chunk(b"IEND", b""))
 
 
 def _new_canvas(figsize, num):
@@ -2001,16 +2043,20 @@ class BasisExplorer(Explorer):
         from matplotlib.collections import LineCollection
         from matplotlib.patches import Rectangle
 
-        # Only the knot axis has tick labels (the knot values); text is the costliest thing to draw.
+        # Only the knot axis has labels (the knot values), drawn as plain text at the ticks: text is
+        # the costliest thing to draw, and matplotlib's tick machinery (locator, formatter, label
+        # boxes of every axes sharing x) tripled the time of a frame.
         self.fig.subplots_adjust(0.02, 0.08, 0.98, 0.99, hspace=0.02)
         gs = self.fig.add_gridspec(2, 1, height_ratios=(4, 1))
         ax = self.ax = self.fig.add_subplot(gs[0])
         kx = self.kax = self.fig.add_subplot(gs[1], sharex=ax)
         ax.set_axis_off()
         ax.set_ylim(-0.04, 1.1)
-        kx.set_yticks([])
+        kx.xaxis.set_visible(False)
+        kx.yaxis.set_visible(False)
         for side in ("left", "right", "top"):
             kx.spines[side].set_visible(False)
+        self._knot_labels = []
         A, pal = self.artists, _plotting.PALETTE
         A["zero"] = ax.axhline(0, **_plotting.style("grid"))
         A["one"] = ax.axhline(1, **_plotting.style("grid"))
@@ -2022,6 +2068,8 @@ class BasisExplorer(Explorer):
         A["sum"], = ax.plot([], [], **_plotting.style("sum"))
         A["cursor"] = ax.axvline(0, color=pal["grey"], lw=1, ls=":")
         A["cursor_points"] = ax.scatter(np.zeros(0), np.zeros(0), s=26, zorder=6, color=pal["black"])
+        A["knot_ticks"] = kx.add_collection(LineCollection([], colors=pal["black"], lw=0.8,
+                                                           transform=kx.get_xaxis_transform()))
         A["knots"], = kx.plot([], [], **_plotting.style("knot"))
         A["knot_selected"], = kx.plot([], [], marker="o", ms=14, mfc="none", mec=pal["vermillion"], mew=2, ls="")
         self._set_legend([("N_i,d", pal["blue"], False), ("selected N_i,d", pal["vermillion"], False),
@@ -2102,10 +2150,23 @@ class BasisExplorer(Explorer):
         U = to_float(self._state["knots"])
         span = float(U[-1] - U[0]) or 1.0
         self.ax.set_xlim(U[0] - 0.03 * span, U[-1] + 0.03 * span)
-        values = sorted(set(U.tolist()))
-        self.kax.set_xticks(values)
-        self.kax.set_xticklabels([_text(v) for v in sorted(set(self._state["knots"]), key=float)], fontsize=8)
         self.kax.set_ylim(-0.8, self.max_degree + 1.5)
+        self._label_knots()
+
+    def _label_knots(self):
+        """Tick and label each distinct knot under the knot axis (labels reused, hidden when unused)."""
+        values = sorted(set(self._state["knots"]), key=float)
+        xs = [float(v) for v in values]
+        self.artists["knot_ticks"].set_segments([[(x, 0.0), (x, -0.06)] for x in xs])
+        tform = self.kax.get_xaxis_transform()
+        while len(self._knot_labels) < len(values):
+            self._knot_labels.append(self.kax.text(0, -0.1, "", transform=tform, ha="center", va="top",
+                                                   fontsize=8, clip_on=False))
+        for k, label in enumerate(self._knot_labels):
+            label.set_visible(k < len(values))
+            if k < len(values):
+                label.set_x(xs[k])
+                label.set_text(_text(values[k]))
 
     def _draw(self, changed):
         s, d, A = self._state, self._derived, self.artists

@@ -22,6 +22,18 @@ def test_any_float_makes_the_float_path():
     assert pts.dtype == float and pts[1, 1] == 4.5
 
 
+@pytest.mark.parametrize("shape", [(1,), (5,), (1, 2), (4, 2), (3, 3)])
+def test_float_arrays_are_checked_at_once_with_the_result_of_the_loop(shape):
+    arr = np.random.default_rng(1).normal(size=shape).astype(np.float32 if len(shape) == 1 else float)
+    fast, loop = as_points(arr), as_points(arr.tolist())
+    assert fast.dtype == loop.dtype == float and fast.shape == loop.shape and np.array_equal(fast, loop)
+    assert fast is not arr and not np.shares_memory(fast, arr), "a copy, as from the loop"
+    with pytest.raises(ValueError, match="flat sequence"):
+        as_points(np.zeros((2, 2)), max_ndim=1)
+    with pytest.raises(ValueError, match="at least 3 points; got 2"):
+        as_points(np.zeros((2, 2)), min_points=3)
+
+
 def test_flat_sequence_is_one_dimensional_points():
     assert as_points([1, 2, 3]).shape == (3,)
 
@@ -50,6 +62,11 @@ def test_q_reads_decimals_exactly():
         ("abc", TypeError, "sequence of points"),
         (3, TypeError, "sequence of points"),
         ([[1j, 0]], TypeError, "real numbers"),
+        (np.array(2.5), TypeError, "sequence of points"),
+        (np.zeros(0), ValueError, "at least 1 point.*empty"),
+        (np.zeros((2, 0)), ValueError, "at least one coordinate each; point 0 is empty"),
+        (np.array([[0.0, 1.0], [np.inf, 2.0]]), ValueError, r"must be finite numbers; got inf at index \(1, 0\)"),
+        (np.zeros((2, 2, 2)), ValueError, "nested deeper"),
     ],
 )
 def test_bad_points(bad, exc, message):

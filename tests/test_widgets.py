@@ -208,6 +208,64 @@ def test_frames_are_pushed_at_most_every_min_frame_while_animating(monkeypatch):
     assert len(drawn) == 2 and e._pending_frame is None
 
 
+@pytest.mark.parametrize("channels", [3, 4])
+def test_png_frames_decode_to_the_same_pixels(channels):
+    import io
+
+    from PIL import Image
+
+    rng = np.random.default_rng(5)
+    pixels = rng.integers(0, 256, size=(7, 11, channels), dtype=np.uint8)
+    pixels[2:5, 3:9] = 255  # a flat patch, as in the figures
+    decoded = np.asarray(Image.open(io.BytesIO(W._png(pixels))))
+    assert decoded.shape == pixels.shape and np.array_equal(decoded, pixels)
+
+
+@pytest.mark.parametrize("bad", [np.zeros((2, 2, 3), dtype=float), np.zeros((2, 2), dtype=np.uint8),
+                                 np.zeros((2, 2, 2), dtype=np.uint8), np.zeros((0, 2, 3), dtype=np.uint8)])
+def test_png_rejects_what_is_not_an_rgb_or_rgba_image(bad):
+    with pytest.raises(ValueError, match="non-empty uint8 array of shape"):
+        W._png(bad)
+
+
+def test_canvas_frames_are_the_full_figure_or_its_changed_pixels(monkeypatch):
+    import io
+
+    from PIL import Image
+
+    e = W.casteljau_explorer()
+    sent = []
+    monkeypatch.setattr(e.canvas, "send_binary", lambda data: sent.append((e.canvas._image_mode, data)))
+    e.canvas._force_full = True
+    e.canvas.draw()
+    before = np.asarray(e.canvas.get_renderer().buffer_rgba()).copy()
+    mode, data = sent[-1]
+    full = Image.open(io.BytesIO(data))
+    assert mode == "full" and np.array_equal(np.asarray(full), before)
+    e.update(t=Q("0.9"))
+    e.canvas.draw()
+    after = np.asarray(e.canvas.get_renderer().buffer_rgba())
+    mode, data = sent[-1]
+    diff = np.asarray(Image.open(io.BytesIO(data)))
+    assert mode == "diff" and diff.shape == after.shape
+    changed = np.any(after != before, axis=2)
+    assert changed.any() and np.array_equal(diff[changed], after[changed])
+    assert not diff[~changed].any(), "unchanged pixels are 0 in a diff image"
+
+
+def test_pointer_messages_are_not_sent_to_a_hidden_footer():
+    e = W.casteljau_explorer()
+    e.canvas.draw()
+    (ax, pts, _), = [(a, p, h) for n, a, p, h in e._handles() if n == "points"]
+    x, y = ax.transData.transform(np.asarray(pts, dtype=float)[1])
+    assert not e.canvas.footer_visible
+    _mouse(e, "motion_notify_event", x + 3, y + 3)
+    assert e.canvas._message == "", "a hidden footer gets no pointer coordinates"
+    e.canvas.footer_visible = True
+    _mouse(e, "motion_notify_event", x + 4, y + 4)
+    assert "(x, y) =" in e.canvas._message, "a visible footer shows them, as in ipympl"
+
+
 def test_readout_and_controls_catch_up_at_the_end_of_an_animation():
     e = W.casteljau_explorer()
     play = e.controls["play"]
