@@ -1548,7 +1548,7 @@ class DerivativeExplorer(_PointsMixin, Explorer):
                 d["hodograph_points"] = None
                 d["hodograph"] = np.array([_rational.rational_derivatives(Pf, wf, float(x), 1)[1] for x in ts], dtype=float)
             cts = np.linspace(0, 1, self.comb_teeth)
-            feet, tips, kappa = _plotting.curvature_comb(P, cts, 1.0, w)
+            feet, tips, kappa = d["comb_unit"] = _plotting.curvature_comb(P, cts, 1.0, w)
             finite = np.abs(kappa[np.isfinite(kappa)])
             F = to_float(P)
             size = float(np.ptp(F, axis=0).max()) or 1.0
@@ -1556,10 +1556,13 @@ class DerivativeExplorer(_PointsMixin, Explorer):
             d["comb_base"] = size / 5 / top if top > 0 else 1.0
             d["comb_ts"] = cts
         else:
-            for k in ("samples", "hodograph_points", "hodograph", "comb_base", "comb_ts"):
+            for k in ("samples", "hodograph_points", "hodograph", "comb_base", "comb_ts", "comb_unit"):
                 d[k] = self._derived[k]
         if {"points", "weights", "comb_scale"} & changed or "comb" not in self._derived:
-            d["comb"] = _plotting.curvature_comb(P, d["comb_ts"], d["comb_base"] * state["comb_scale"], w)
+            # a tooth is C - s kappa N, linear in s: scale the teeth of s = 1 rather than compute again
+            feet, tips, kappa = d["comb_unit"]
+            s = d["comb_base"] * float(state["comb_scale"])
+            d["comb"] = (feet, feet + s * (tips - feet), kappa)
         else:
             d["comb"] = self._derived["comb"]
         # the curvature is printed as a decimal: its exact value (a square root) is slow to simplify

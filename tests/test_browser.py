@@ -12,7 +12,9 @@ a temporary copy of the notebooks), opens ``tests/data/explorers_demo.ipynb`` an
   (its readout text; for the drag, the kernel's coordinates of exactly the dragged point).
 
 While playing and while dragging it counts the images ipympl draws on the canvas and prints frames per
-second (a measurement, asserted only to be > 0). Screenshots go to ``artifacts/browser/``.
+second (a measurement, asserted only to be > 0), for the nine explorers of the demo page and for every
+explorer of every chapter notebook (fewer explorers per page, as a student meets them); the figures also
+go to ``artifacts/browser/frame_rates.json``. Screenshots go to ``artifacts/browser/``.
 
 Chromium missing: skipped with the command that installs it; under CI (``CI=true``) that is a failure.
 ``BROWSER_CHAPTERS=02_de_casteljau,05_rational_bezier`` (or ``none``) limits a local run to some chapters.
@@ -24,6 +26,7 @@ import json
 import math
 import os
 import re
+import statistics
 import time
 
 import pytest
@@ -35,6 +38,7 @@ pytestmark = pytest.mark.browser
 KINDS = ["casteljau", "subdivision", "elevation", "derivative", "weights", "basis", "deboor", "insertion", "nurbs"]
 VIEWPORT = {"width": 1500, "height": 1100}
 FRAME_RATES: dict = {}
+CHAPTER_RATES: list = []
 
 
 # ----------------------------------------------------------------------------------------------
@@ -93,21 +97,20 @@ def browser(chromium):
 @pytest.fixture(scope="module", autouse=True)
 def frame_report(request):
     yield
-    if not FRAME_RATES:
+    if not FRAME_RATES and not CHAPTER_RATES:
         return
     B.ARTIFACTS.mkdir(parents=True, exist_ok=True)
-    (B.ARTIFACTS / "frame_rates.json").write_text(json.dumps(FRAME_RATES, indent=1))
-    lines = ["", "browser frame rates (canvas images per second, Chromium + JupyterLab on this machine):"]
-    lines.append(f"  {'explorer':12s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s}")
-    for kind in KINDS:
-        if kind in FRAME_RATES:
-            r = FRAME_RATES[kind]
-            lines.append(f"  {kind:12s} {r.get('play', float('nan')):8.1f} {r.get('drag', float('nan')):8.1f}"
-                         f" {r.get('moves', float('nan')):14.1f}")
-    plays = [r["play"] for r in FRAME_RATES.values() if "play" in r]
-    drags = [r["drag"] for r in FRAME_RATES.values() if "drag" in r]
-    if plays and drags:
-        lines.append(f"  {'median':12s} {sorted(plays)[len(plays) // 2]:8.1f} {sorted(drags)[len(drags) // 2]:8.1f}")
+    (B.ARTIFACTS / "frame_rates.json").write_text(json.dumps({"demo": FRAME_RATES, "chapters": CHAPTER_RATES},
+                                                             indent=1))
+    lines = ["", "browser frame rates (canvas images per second, Chromium + JupyterLab on this machine)"]
+    if FRAME_RATES:
+        lines.append("the demo notebook, all nine explorers in one page:")
+        lines.append(f"  {'explorer':31s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s}")
+        lines += _rate_rows([(kind, kind, FRAME_RATES[kind]) for kind in KINDS if kind in FRAME_RATES])
+    if CHAPTER_RATES:
+        lines.append("the chapter notebooks, where the course embeds them:")
+        lines.append(f"  {'chapter, explorer':31s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s}")
+        lines += _rate_rows([(f"{r['chapter'][:17]}, {r['kind']}", r["kind"], r) for r in CHAPTER_RATES])
     lines.append("  (elevation: Play shows one more elevation every 0.5 s by design; drag: the page moves the")
     lines.append("   mouse once per display frame, ipympl passes at most one move per 33 ms to the kernel)")
     reporter = request.config.pluginmanager.get_plugin("terminalreporter")
@@ -118,6 +121,18 @@ def frame_report(request):
                 reporter.write_line(line)
             else:  # pragma: no cover
                 print(line)
+
+
+def _rate_rows(rows):
+    """Table rows from (label, kind, rates); the median of Play leaves out the elevation explorer,
+    whose Play adds one elevation every 0.5 s on purpose."""
+    out = [f"  {label:31s} {r['play']:8.1f} {r['drag']:8.1f} {r['moves']:14.1f}" for label, _kind, r in rows]
+    plays = [r["play"] for _label, kind, r in rows if kind != "elevation"]
+    drags = [r["drag"] for _label, _kind, r in rows]
+    if plays and drags:
+        out.append(f"  {'median (Play: no elevation)':31s} {statistics.median(plays):8.1f}"
+                   f" {statistics.median(drags):8.1f}")
+    return out
 
 
 CONSOLE: list = []
@@ -283,19 +298,21 @@ def _play(session, explorer, seconds=3.0):
     return (f1 - f0) / dt
 
 
-def _drag(session, explorer, steps=60):
-    canvas = session.canvas(explorer)
-    canvas.scroll_into_view_if_needed()
+def _handle_to_drag(session, explorer):
+    """The handle the tests drag, and by how much: an interior knot (basis) or the second point."""
     handles = [h for h in session.describe() if h["uid"] == explorer["uid"]][0]["handles"]
     assert handles, f"{explorer['kind']}: nothing to drag"
     if explorer["kind"] == "basis":
         # an interior knot with room on its right
         inner = [h for h in handles if 0 < h["index"] < len(handles) - 1]
-        h = inner[len(inner) // 2]
-        dx, dy = 28.0, 0.0
-    else:
-        h = handles[1] if len(handles) > 2 else handles[-1]
-        dx, dy = 26.0, -22.0
+        return inner[len(inner) // 2], 28.0, 0.0
+    return (handles[1] if len(handles) > 2 else handles[-1]), 26.0, -22.0
+
+
+def _drag(session, explorer, steps=60):
+    canvas = session.canvas(explorer)
+    canvas.scroll_into_view_if_needed()
+    h, dx, dy = _handle_to_drag(session, explorer)
     box = canvas.bounding_box()
     x0, y0 = box["x"] + h["x"], box["y"] + h["y"]
     mouse = session.page.mouse
@@ -424,6 +441,20 @@ def test_chapter_notebook_explorers(page, lab, chapter):
     session.check_executed()
     assert session.explorers, f"{chapter} uses course_lib.widgets but shows no explorer"
     _check_rendered(session)
+    # the frame rates where a student meets the explorers: Play, then a drag with a mouse event per
+    # display frame (a measurement, like the demo's)
+    for explorer in session.explorers:
+        canvas = session.canvas(explorer)
+        canvas.scroll_into_view_if_needed()
+        B.settle(canvas)
+        fps_play = _play(session, explorer)
+        B.settle(canvas)
+        handle, dx, dy = _handle_to_drag(session, explorer)
+        fps_drag, moves = _drag_rate(session, explorer, handle, dx, dy)
+        B.settle(canvas)
+        CHAPTER_RATES.append({"chapter": chapter.stem, "kind": explorer["kind"], "play": round(fps_play, 2),
+                              "drag": round(fps_drag, 2), "moves": round(moves, 2)})
+        assert fps_play > 0 and fps_drag > 0, f"{chapter.stem}, {explorer['kind']}: no frame drawn"
 
 
 def test_browser_console_has_no_errors(page, lab):

@@ -15,7 +15,7 @@ import pytest
 import sympy
 from matplotlib.backend_bases import MouseEvent
 
-from course_lib import Q, bezier, bspline, fmt, nurbs, rational
+from course_lib import Q, bezier, bspline, fmt, nurbs, plotting, rational
 from course_lib import widgets as W
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -455,6 +455,12 @@ def test_derivative_polynomial_and_rational():
     assert np.allclose(e.artists["hodograph_polygon"].get_xydata(), H)
     assert np.allclose(e.artists["hodograph_point"].get_xydata()[0], [float(v) for v in e.state()["velocity"]])
     assert e.state()["curvature"] == pytest.approx(float(bezier.curvature(e.points, t)))
+    base = e._derived["comb_base"]
+    e.update(comb_scale=2.5)
+    want = plotting.curvature_comb(e.points, e._derived["comb_ts"], base * 2.5)
+    for got, ref in zip(e._derived["comb"], want):
+        assert np.allclose(got, ref, equal_nan=True), "the comb at a new scale is the comb computed at that scale"
+    assert np.allclose(e.artists["comb"].get_segments()[5], [want[0][5], want[1][5]])
     e.controls["comb"].value = False
     assert not e.artists["comb"].get_visible()
     r = W.derivative_explorer([[1, 0], [1, 1], [0, 1]], [1, 1, 2], t=0.5)
@@ -526,6 +532,11 @@ def test_basis_values_support_and_knot_editing():
     assert list(e.knots) == [2, 4, 5, 5, Q("13/2"), 7, 9, 11]
     e.controls["degree"].value = 3
     assert e.degree == 3 and e.controls["selected"].max == len(e.knots) - 5
+    labels = [(t.get_position()[0], t.get_text()) for t in e._knot_labels if t.get_visible()]
+    assert labels == [(2.0, "2"), (4.0, "4"), (5.0, "5"), (6.5, "13/2"), (7.0, "7"), (9.0, "9"), (11.0, "11")]
+    assert [seg[0][0] for seg in e.artists["knot_ticks"].get_segments()] == [x for x, _ in labels]
+    e.update(knots=[0, 0, 0, 1, 1, 1])
+    assert [t.get_text() for t in e._knot_labels if t.get_visible()] == ["0", "1"], "unused labels are hidden"
 
 
 @pytest.mark.parametrize("text, message", [("0, 2, 1", "non-decreasing"), ("0, a, 1", "must be a number"),
