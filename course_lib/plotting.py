@@ -496,8 +496,8 @@ def curvature_comb(points, ts, scale, weights=None):
     the teeth stand on the outer side of each bend and their lengths are :math:`s|\kappa|`. The
     derivatives of a polynomial curve are the hodograph and its hodograph evaluated at all
     parameters at once (:func:`course_lib.bezier.derivative_points`, Notes §2.5); with ``weights``
-    they are :func:`course_lib.rational.rational_derivatives` at each parameter (Bensid théorème
-    3.1). Where :math:`C'(t_k) = 0` the curvature is undefined and the tooth is NaN (not drawn).
+    they are :func:`course_lib.rational.rational_derivatives_at`, all parameters at once (Bensid
+    théorème 3.1). Where :math:`C'(t_k) = 0` the curvature is undefined and the tooth is NaN (not drawn).
 
     Parameters
     ----------
@@ -544,11 +544,7 @@ def curvature_comb(points, ts, scale, weights=None):
         d2 = _bezier.evaluate(_bezier.derivative_points(Pf, 2), ts)
     else:
         w = as_weights(weights, len(P), rule="nonzero")
-        Pf, wf = to_float(P), to_float(w)
-        rows = [_rational.rational_derivatives(Pf, wf, float(t), 2) for t in ts]
-        feet = np.array([r[0] for r in rows], dtype=float)
-        d1 = np.array([r[1] for r in rows], dtype=float)
-        d2 = np.array([r[2] for r in rows], dtype=float)
+        feet, d1, d2 = _rational.rational_derivatives_at(to_float(P), to_float(w), ts, 2)
     speed = np.hypot(d1[:, 0], d1[:, 1])
     cross = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -46,6 +46,7 @@ __all__ = [
     "rational_evaluate",
     "rational_derivative",
     "rational_derivatives",
+    "rational_derivatives_at",
     "rational_curvature",
     "endpoint_tangent",
     "endpoint_curvature",
@@ -836,6 +837,84 @@ def _derivatives(P, w, t, r, exact):
         # tidy each order before the next uses it, so that symbolic results stay compact
         out.append(_tidy(acc / w0))
     return out
+
+
+def rational_derivatives_at(points, weights, ts, r):
+    r"""The curve and its first ``r`` derivatives at many parameters (float64, vectorized).
+
+    The formula of :func:`rational_derivatives` (Bensid théorème 3.1, 3.2),
+
+    .. math:: B^{(k)}(t) = \frac{p^{(k)}(t) - \sum_{j=1}^k \binom{k}{j} w^{(j)}(t) B^{(k-j)}(t)}{w(t)},
+
+    evaluated for all parameters at once: the derivatives of the homogeneous curve :math:`(p, w)` are
+    :math:`\frac{n!}{(n-j)!}` times the Bernstein matrix of degree :math:`n - j` applied to the
+    forward differences :math:`\Delta^j` of the homogeneous points (zero for :math:`j > n`), then the
+    recursion runs on whole arrays. Cost :math:`O(r n N + r^2 N)`. The result is float64, also for
+    exact input; :func:`rational_derivatives` gives exact values at one parameter.
+
+    Parameters
+    ----------
+    points : array_like, shape (n + 1, dim) or (n + 1,)
+    weights : array_like, shape (n + 1,)
+    ts : number or array_like, shape (N,)
+    r : int >= 0
+        Highest derivative order.
+
+    Returns
+    -------
+    numpy.ndarray, shape (r + 1, N, dim), or (r + 1, N) for flat control points
+        Entry ``[k, m]`` is :math:`B^{(k)}(t_m)`.
+
+    Raises
+    ------
+    ValueError
+        :math:`w(t) = 0` at some parameter (the message gives the first one), wrong number of weights,
+        negative ``r``, NaN/inf.
+    TypeError
+        Non-numeric input, non-integer ``r``.
+
+    Examples
+    --------
+    The quarter circle of Bensid exemple 3.2 at t = 0 and t = 1 (as :func:`rational_derivatives`
+    at t = 0: (1, 0), (0, 2), (-4, 0), (0, -12)):
+
+    >>> D = rational_derivatives_at([[1, 0], [1, 1], [0, 1]], [1, 1, 2], [0, 1], 3)
+    >>> D.shape
+    (4, 2, 2)
+    >>> D[:, 0]
+    array([[  1.,   0.],
+           [  0.,   2.],
+           [ -4.,   0.],
+           [  0., -12.]])
+    """
+    r = as_count(r, "r")
+    P, w, flat = _curve(points, weights)
+    ts = as_params(ts, "ts")
+    P, w = _to_kind(False, P, w)
+    D = _homog(P, w)
+    n = len(D) - 1
+    d = P.shape[1]
+    hder = np.zeros((r + 1, len(ts), d + 1))
+    factor = 1.0
+    for j in range(min(r, n) + 1):
+        hder[j] = factor * (_bernstein_matrix(ts, n - j) @ D)
+        D = D[1:] - D[:-1]
+        factor *= n - j
+    den = hder[0, :, d]
+    bad = den == 0
+    if bad.any():
+        k = int(np.argmax(bad))
+        raise ValueError(
+            "The denominator w(t) = sum w_i B_i^n(t) must be non-zero to differentiate the curve; it is 0 at "
+            f"ts[{k}] = {float(ts[k])!r}."
+        )
+    out = np.empty((r + 1, len(ts), d))
+    for k in range(r + 1):
+        acc = hder[k, :, :d].copy()
+        for j in range(1, k + 1):
+            acc -= math.comb(k, j) * hder[j, :, d][:, None] * out[k - j]
+        out[k] = acc / den[:, None]
+    return out[..., 0] if flat else out
 
 
 def rational_derivative(points, weights, t, r=1):

@@ -1546,7 +1546,7 @@ class DerivativeExplorer(_PointsMixin, Explorer):
                 Pf, wf = to_float(P), to_float(w)
                 d["samples"] = _rational.rational_evaluate(Pf, wf, ts)
                 d["hodograph_points"] = None
-                d["hodograph"] = np.array([_rational.rational_derivatives(Pf, wf, float(x), 1)[1] for x in ts], dtype=float)
+                d["hodograph"] = _rational.rational_derivatives_at(Pf, wf, ts, 1)[1]
             cts = np.linspace(0, 1, self.comb_teeth)
             feet, tips, kappa = d["comb_unit"] = _plotting.curvature_comb(P, cts, 1.0, w)
             finite = np.abs(kappa[np.isfinite(kappa)])

@@ -359,6 +359,36 @@ def test_derivatives_match_symbolic_differentiation(curve):
     assert R.rational_derivative(P, w, t0, r).tolist() == got[-1].tolist()
 
 
+@SETTINGS
+@given(curves(weights=nonzero_weight, max_degree=4))
+def test_vectorized_derivatives_match_the_exact_ones(curve):
+    P, w = curve
+    ts = [sympy.Rational(k, 7) for k in range(8)]
+    dens = [sum(w[i] * sympy.binomial(len(P) - 1, i) * t**i * (1 - t) ** (len(P) - 1 - i) for i in range(len(P)))
+            for t in ts]
+    assume(all(abs(float(d)) > 1e-3 for d in dens))
+    r = len(P) + 1
+    got = R.rational_derivatives_at(P, w, [float(t) for t in ts], r)
+    assert got.dtype == float and got.shape == (r + 1, len(ts), 2)
+    for m, t in enumerate(ts):
+        exact = np.array([[float(v) for v in row] for row in R.rational_derivatives(P, w, t, r)])
+        assert np.allclose(got[:, m], exact, rtol=1e-7, atol=1e-7 * (1 + np.abs(exact).max()))
+
+
+def test_vectorized_derivatives_flat_points_and_bad_input():
+    D = R.rational_derivatives_at([0, 1, 3], [1, 2, 1], [0.5], 1)
+    assert D.shape == (2, 1)
+    assert D[:, 0].tolist() == [float(v) for v in R.rational_derivatives([0, 1, 3], [1, 2, 1], F(1, 2), 1)]
+    with pytest.raises(ValueError, match=r"non-zero to differentiate the curve; it is 0 at ts\[1\] = 0.5"):
+        R.rational_derivatives_at([[0, 0], [1, 1]], [1, -1], [0.25, 0.5], 1)
+    with pytest.raises(ValueError, match=r"r must be an integer >= 0; got -1"):
+        R.rational_derivatives_at(*QUARTER, [0.5], -1)
+    with pytest.raises(ValueError, match=r"ts must be finite; got nan at index 0"):
+        R.rational_derivatives_at(*QUARTER, [float("nan")], 1)
+    with pytest.raises(ValueError, match=r"one weight per control point"):
+        R.rational_derivatives_at(*QUARTER[:1], [1, 2], [0.5], 1)
+
+
 def test_derivative_reference_matches_sympy_diff():
     # the series-division reference itself, against sympy.diff on the closed form of Bensid exemple 3.2
     x, y = (1 - T**2) / (1 + T**2), 2 * T / (1 + T**2)
