@@ -732,27 +732,36 @@ def rational_evaluate(points, weights, ts):
            [0.6, 0.8],
            [0. , 1. ]])
     """
-    P, w, flat = _curve(points, weights)
-    ts = as_params(ts, "ts")
-    P, w = _to_kind(False, P, w)
-    H = _homog(P, w)
-    n = len(H) - 1
-    d = P.shape[1]
+    H, ts, flat = _float_curve(points, weights, ts)
+    n, d = len(H) - 1, H.shape[1] - 1
     out = np.empty((len(ts), d))
     step = max(1, _CHUNK_ENTRIES // (n + 1))
     for start in range(0, len(ts), step):
         chunk = ts[start : start + step]
         num = _bernstein_matrix(chunk, n) @ H
         den = num[:, d]
-        bad = den == 0
-        if bad.any():
-            k = int(np.argmax(bad))
-            raise ValueError(
-                "The denominator w(t) = sum w_i B_i^n(t) must be non-zero to evaluate the curve; it is 0 at "
-                f"ts[{start + k}] = {float(chunk[k])!r}."
-            )
+        _check_denominators(den, chunk, start, "evaluate the curve")
         out[start : start + step] = num[:, :d] / den[:, None]
     return out[:, 0] if flat else out
+
+
+def _float_curve(points, weights, ts):
+    """Float homogeneous control points (w_i b_i, w_i), the checked parameters, and whether the
+    control points were flat."""
+    P, w, flat = _curve(points, weights)
+    ts = as_params(ts, "ts")
+    P, w = _to_kind(False, P, w)
+    return _homog(P, w), ts, flat
+
+
+def _check_denominators(den, ts, start, what):
+    bad = den == 0
+    if bad.any():
+        k = int(np.argmax(bad))
+        raise ValueError(
+            f"The denominator w(t) = sum w_i B_i^n(t) must be non-zero to {what}; it is 0 at "
+            f"ts[{start + k}] = {float(ts[k])!r}."
+        )
 
 
 # --------------------------------------------------------------------------------------------------
@@ -888,12 +897,8 @@ def rational_derivatives_at(points, weights, ts, r):
            [  0., -12.]])
     """
     r = as_count(r, "r")
-    P, w, flat = _curve(points, weights)
-    ts = as_params(ts, "ts")
-    P, w = _to_kind(False, P, w)
-    D = _homog(P, w)
-    n = len(D) - 1
-    d = P.shape[1]
+    D, ts, flat = _float_curve(points, weights, ts)
+    n, d = len(D) - 1, D.shape[1] - 1
     hder = np.zeros((r + 1, len(ts), d + 1))
     factor = 1.0
     for j in range(min(r, n) + 1):
@@ -901,13 +906,7 @@ def rational_derivatives_at(points, weights, ts, r):
         D = D[1:] - D[:-1]
         factor *= n - j
     den = hder[0, :, d]
-    bad = den == 0
-    if bad.any():
-        k = int(np.argmax(bad))
-        raise ValueError(
-            "The denominator w(t) = sum w_i B_i^n(t) must be non-zero to differentiate the curve; it is 0 at "
-            f"ts[{k}] = {float(ts[k])!r}."
-        )
+    _check_denominators(den, ts, 0, "differentiate the curve")
     out = np.empty((r + 1, len(ts), d))
     for k in range(r + 1):
         acc = hder[k, :, :d].copy()
