@@ -9,10 +9,11 @@ PORT   ?= 8888
 
 .PHONY: lab test quick notebooks check-notebooks grade benchmarks clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml tools/configure_lab.py
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e ".[test]"
+	$(PY) tools/configure_lab.py
 	touch $(STAMP)
 
 lab: $(STAMP)
@@ -45,6 +46,8 @@ benchmarks: $(STAMP)
 	$(PY) benchmarks/symbolic_timings.py
 	$(PY) benchmarks/chapter_times.py
 	$(PY) benchmarks/grading_throughput.py
+	$(PY) tools/ensure_system_packages.py
+	$(PY) benchmarks/browser_frames.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache artifacts

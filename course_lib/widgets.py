@@ -2059,7 +2059,8 @@ class BasisExplorer(Explorer):
         kx.yaxis.set_visible(False)
         for side in ("left", "right", "top"):
             kx.spines[side].set_visible(False)
-        self._knot_labels = []
+        self.knot_labels = []  # (x, text) of each label under the knot axis
+        self._label_paths = {}
         A, pal = self.artists, _plotting.PALETTE
         A["zero"] = ax.axhline(0, **_plotting.style("grid"))
         A["one"] = ax.axhline(1, **_plotting.style("grid"))
@@ -2073,6 +2074,14 @@ class BasisExplorer(Explorer):
         A["cursor_points"] = ax.scatter(np.zeros(0), np.zeros(0), s=26, zorder=6, color=pal["black"])
         A["knot_ticks"] = kx.add_collection(LineCollection([], colors=pal["black"], lw=0.8,
                                                            transform=kx.get_xaxis_transform()))
+        # the labels as glyph outlines, one collection for all: a text artist is rasterized by
+        # FreeType at every draw (0.7 ms each, a third of a dragged frame with seven knots)
+        from matplotlib.collections import PathCollection
+        from matplotlib.transforms import Affine2D
+
+        A["knot_labels"] = kx.add_collection(PathCollection(
+            [], facecolors=pal["black"], linewidths=0, transform=Affine2D().scale(self.fig.dpi / 72),
+            offsets=np.zeros((0, 2)), offset_transform=kx.get_xaxis_transform(), clip_on=False))
         A["knots"], = kx.plot([], [], **_plotting.style("knot"))
         A["knot_selected"], = kx.plot([], [], marker="o", ms=14, mfc="none", mec=pal["vermillion"], mew=2, ls="")
         self._set_legend([("N_i,d", pal["blue"], False), ("selected N_i,d", pal["vermillion"], False),
@@ -2157,19 +2166,32 @@ class BasisExplorer(Explorer):
         self._label_knots()
 
     def _label_knots(self):
-        """Tick and label each distinct knot under the knot axis (labels reused, hidden when unused)."""
+        """Tick and label each distinct knot under the knot axis."""
         values = sorted(set(self._state["knots"]), key=float)
         xs = [float(v) for v in values]
         self.artists["knot_ticks"].set_segments([[(x, 0.0), (x, -0.06)] for x in xs])
-        tform = self.kax.get_xaxis_transform()
-        while len(self._knot_labels) < len(values):
-            self._knot_labels.append(self.kax.text(0, -0.1, "", transform=tform, ha="center", va="top",
-                                                   fontsize=8, clip_on=False))
-        for k, label in enumerate(self._knot_labels):
-            label.set_visible(k < len(values))
-            if k < len(values):
-                label.set_x(xs[k])
-                label.set_text(_text(values[k]))
+        self.knot_labels = [(x, _text(v)) for x, v in zip(xs, values)]
+        self.artists["knot_labels"].set_paths([self._label_path(text) for _x, text in self.knot_labels])
+        self.artists["knot_labels"].set_offsets(np.array([(x, -0.1) for x in xs]).reshape(-1, 2))
+
+    def _label_path(self, text, size=8):
+        """The outline of ``text`` at ``size`` points, in points, centred on x = 0 with its top at y = -2
+        (the tick ends just above)."""
+        path = self._label_paths.get(text)
+        if path is None:
+            if len(self._label_paths) >= 256:  # a drag without snapping makes new labels all the time
+                self._label_paths.clear()
+            from matplotlib.font_manager import FontProperties
+            from matplotlib.path import Path
+            from matplotlib.textpath import TextPath
+
+            outline = TextPath((0, 0), text, size=size, prop=FontProperties(size=size))
+            v = outline.vertices
+            if len(v):
+                lo, hi = v.min(axis=0), v.max(axis=0)
+                v = v - [(lo[0] + hi[0]) / 2, hi[1] + 2]
+            path = self._label_paths[text] = Path(v, outline.codes)
+        return path
 
     def _draw(self, changed):
         s, d, A = self._state, self._derived, self.artists

@@ -26,6 +26,19 @@ import urllib.request
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DEMO = ROOT / "tests" / "data" / "explorers_demo.ipynb"
 ARTIFACTS = ROOT / "artifacts" / "browser"
+
+
+def _course_disabled_plugins():
+    """``COURSE_DISABLED_PLUGINS`` of ``tools/configure_lab.py`` (loaded from its file)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("configure_lab", ROOT / "tools" / "configure_lab.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.COURSE_DISABLED_PLUGINS
+
+
+COURSE_DISABLED_PLUGINS = _course_disabled_plugins()
 INSTALL_HINT = "sudo apt-get update && sudo apt-get install -y chromium chromium-driver"
 CHROMIUM_CANDIDATES = ("/usr/bin/chromium", "/usr/bin/chromium-browser", "/snap/bin/chromium")
 CHROMIUM_ARGS = [
@@ -145,9 +158,12 @@ class JupyterLab:
     Root directory is a temporary copy of the notebooks, so nothing is ever saved into the repository.
     """
 
-    def __init__(self, root_dir: pathlib.Path, work_dir: pathlib.Path):
+    def __init__(self, root_dir: pathlib.Path, work_dir: pathlib.Path, lab_defaults: bool = False):
         self.root_dir = pathlib.Path(root_dir)
         self.work_dir = pathlib.Path(work_dir)
+        # True: the plugins the course turns off in its environment (tools/configure_lab.py) are on
+        # again for this server, as in a JupyterLab without the course's configuration (benchmarks)
+        self.lab_defaults = lab_defaults
         self.token = secrets.token_hex(16)
         self.port = None
         self.proc = None
@@ -169,6 +185,13 @@ class JupyterLab:
         never = "jupyterlab.handlers.announcements.NeverCheckForUpdate"
         config = {"LabApp": {"news_url": None, "check_for_updates_class": never}}
         (self.work_dir / "config" / "jupyter_server_config.json").write_text(json.dumps(config), encoding="utf-8")
+        if self.lab_defaults:
+            # a folder first on JUPYTER_CONFIG_PATH outranks the environment's page config
+            first = self.work_dir / "config-path"
+            (first / "labconfig").mkdir(parents=True, exist_ok=True)
+            page = {"disabledExtensions": {name: False for name in COURSE_DISABLED_PLUGINS}}
+            (first / "labconfig" / "page_config.json").write_text(json.dumps(page), encoding="utf-8")
+            env["JUPYTER_CONFIG_PATH"] = os.pathsep.join([str(first)] + [p for p in env.get("JUPYTER_CONFIG_PATH", "").split(os.pathsep) if p])
         for rel, value in LAB_SETTINGS.items():
             path = self.work_dir / "settings" / rel
             path.parent.mkdir(parents=True, exist_ok=True)
@@ -291,6 +314,18 @@ FRAME_COUNTER = """
     return original.apply(this, args);
   };
 })();
+"""
+
+LAB_PLUGINS = """
+(names) => {
+  // the page configuration JupyterLab was served with, and whether each plugin named is running
+  const app = window.jupyterapp;
+  const data = document.getElementById('jupyter-config-data');
+  const config = data ? JSON.parse(data.textContent) : {};
+  const activated = {};
+  for (const name of names) { activated[name] = app.isPluginActivated(name); }
+  return {disabled: config.disabledExtensions || [], activated: activated};
+}
 """
 
 NOTEBOOK_STATE = """

@@ -11,6 +11,9 @@ a temporary copy of the notebooks), opens ``tests/data/explorers_demo.ipynb`` an
   control point (or knot) dragged with the mouse each change the figure's pixels and the explorer's state
   (its readout text; for the drag, the kernel's coordinates of exactly the dragged point).
 
+It also checks that JupyterLab runs with the course's configuration (``tools/configure_lab.py``: the
+busy favicon, which the browser reloads for every message the kernel handles, is off).
+
 While playing and while dragging it counts the images ipympl draws on the canvas and prints frames per
 second (a measurement, asserted only to be > 0), for the nine explorers of the demo page and for every
 explorer of every chapter notebook (fewer explorers per page, as a student meets them); the figures also
@@ -39,6 +42,7 @@ KINDS = ["casteljau", "subdivision", "elevation", "derivative", "weights", "basi
 VIEWPORT = {"width": 1500, "height": 1100}
 FRAME_RATES: dict = {}
 CHAPTER_RATES: list = []
+LAB_CONFIG: dict = {}
 
 
 # ----------------------------------------------------------------------------------------------
@@ -100,9 +104,10 @@ def frame_report(request):
     if not FRAME_RATES and not CHAPTER_RATES:
         return
     B.ARTIFACTS.mkdir(parents=True, exist_ok=True)
-    (B.ARTIFACTS / "frame_rates.json").write_text(json.dumps({"demo": FRAME_RATES, "chapters": CHAPTER_RATES},
-                                                             indent=1))
+    (B.ARTIFACTS / "frame_rates.json").write_text(json.dumps({"demo": FRAME_RATES, "chapters": CHAPTER_RATES,
+                                                              "lab": LAB_CONFIG}, indent=1))
     lines = ["", "browser frame rates (canvas images per second, Chromium + JupyterLab on this machine)"]
+    lines += [f"JupyterLab {key}: {value}" for key, value in LAB_CONFIG.items()]
     if FRAME_RATES:
         lines.append("the demo notebook, all nine explorers in one page:")
         lines.append(f"  {'explorer':31s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s}")
@@ -375,6 +380,19 @@ def test_chapter_discovery(tmp_path):
     assert [p.stem for p in found] == ["03_x", "04_y"]
     assert B.select_chapters(found, "") == found and B.select_chapters(found, "none") == []
     assert [p.stem for p in B.select_chapters(found, " 04_y ,nope")] == ["04_y"]
+
+
+def test_course_lab_configuration_is_in_effect(demo):
+    """The JupyterLab of the course's environment runs without the plugins tools/configure_lab.py turns
+    off (the busy favicon, reloaded by the browser for every message the kernel handles), so the frame
+    rates below are those of the course's configuration."""
+    names = list(B.COURSE_DISABLED_PLUGINS)
+    found = demo.page.evaluate(B.LAB_PLUGINS, names)
+    running = [name for name in names if found["activated"][name] or name not in found["disabled"]]
+    assert running == [], (
+        f"JupyterLab plugins that the course turns off are running: {running}; apply the course's "
+        "configuration with `python tools/configure_lab.py` (make lab and make test do it)")
+    LAB_CONFIG["busy favicon"] = "off (the course's configuration, tools/configure_lab.py)"
 
 
 def test_demo_notebook_runs_without_errors(demo):

@@ -1,6 +1,7 @@
 """The conda environment (environment.yml) and the pip project (pyproject.toml) list the same
 packages with the same lower bounds, and importing course_lib is silent."""
 
+import json
 import pathlib
 import re
 import subprocess
@@ -72,3 +73,46 @@ def test_import_is_silent():
     code = "import warnings; warnings.simplefilter('error'); import course_lib, course_lib.bezier"
     result = subprocess.run([sys.executable, "-W", "error", "-c", code], capture_output=True, text=True)
     assert result.returncode == 0 and result.stderr == "", result.stderr
+
+
+# --- the course's JupyterLab configuration (tools/configure_lab.py) ---
+
+sys.path.insert(0, str(ROOT / "tools"))
+import configure_lab  # noqa: E402
+
+
+def _user_page_config(monkeypatch, tmp_path, disabled):
+    """Put ``tmp_path`` first on the Jupyter configuration path, with a page config setting ``disabled``."""
+    (tmp_path / "labconfig").mkdir()
+    (tmp_path / "labconfig" / "page_config.json").write_text(json.dumps({"disabledExtensions": disabled}))
+    monkeypatch.setenv("JUPYTER_CONFIG_PATH", str(tmp_path))
+
+
+def test_lab_configuration_check_reports_enabled_plugins(monkeypatch, tmp_path, capsys):
+    # a folder first on JUPYTER_CONFIG_PATH has the last word: turning the plugin back on there fails the check
+    _user_page_config(monkeypatch, tmp_path, {name: False for name in configure_lab.COURSE_DISABLED_PLUGINS})
+    assert configure_lab.missing() == list(configure_lab.COURSE_DISABLED_PLUGINS)
+    assert configure_lab.main(["--check"]) == 1
+    err = capsys.readouterr().err
+    assert "still enabled" in err and "faviconbusy" in err and "tools/configure_lab.py" in err
+
+
+def test_lab_configuration_check_passes_when_disabled(monkeypatch, tmp_path, capsys):
+    _user_page_config(monkeypatch, tmp_path, {name: True for name in configure_lab.COURSE_DISABLED_PLUGINS})
+    assert configure_lab.missing() == []
+    assert configure_lab.main(["--check"]) == 0
+    assert "in effect" in capsys.readouterr().out
+
+
+def test_every_install_path_applies_the_lab_configuration():
+    makefile = (ROOT / "Makefile").read_text()
+    rule = re.search(r"^\$\(STAMP\):(.*)\n((?:\t.*\n)+)", makefile, re.M)
+    assert rule, "the Makefile must have the $(STAMP) rule that makes the venv"
+    prerequisites, recipe = rule.group(1).split(), rule.group(2)
+    assert "tools/configure_lab.py" in prerequisites, "a change of the configuration must redo the venv"
+    assert "$(PY) tools/configure_lab.py" in recipe, "the venv recipe of the Makefile must run tools/configure_lab.py"
+    assert recipe.index("pip install") < recipe.index("tools/configure_lab.py") < recipe.index("touch $(STAMP)")
+    post_build = ROOT / "postBuild"
+    assert "python tools/configure_lab.py" in post_build.read_text(), "Binder's postBuild must apply it"
+    assert post_build.stat().st_mode & 0o111, "postBuild must be executable"
+    assert "tools/configure_lab.py" in (ROOT / "README.md").read_text(), "the README must say how to apply it"

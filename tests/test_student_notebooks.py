@@ -282,6 +282,7 @@ def test_student_lab_page_config_disables_instructor_extensions(tmp_path):
                      "@jupyter/nbgrader:course-list"):
             assert name in disabled
         assert "@jupyter/nbgrader:validate-assignment" not in disabled
+        assert set(student_lab.COURSE_DISABLED_PLUGINS) <= disabled
         assert any(e["name"] == "@jupyter/nbgrader" for e in config["federated_extensions"])
         with pytest.raises(urllib.error.HTTPError) as err:
             urllib.request.urlopen(f"http://127.0.0.1:{port}/formgrader?token={token}", timeout=10)
@@ -300,7 +301,9 @@ def test_student_lab_page_config_disables_instructor_extensions(tmp_path):
 
 def test_student_lab_config_and_command(tmp_path):
     path = student_lab.write_student_config(tmp_path)
-    assert json.loads(path.read_text())["disabledExtensions"]["@jupyter/nbgrader:formgrader"] is True
+    disabled = json.loads(path.read_text())["disabledExtensions"]
+    assert disabled["@jupyter/nbgrader:formgrader"] is True
+    assert disabled["@jupyterlab/application-extension:faviconbusy"] is True
     cmd = student_lab.lab_command(8899, ["--no-browser"], tmp_path)
     assert "--ServerApp.jpserver_extensions=nbgrader.server_extensions.formgrader=False" in cmd
     assert "--port=8899" in cmd and cmd[-1] == "--no-browser"

@@ -532,11 +532,42 @@ def test_basis_values_support_and_knot_editing():
     assert list(e.knots) == [2, 4, 5, 5, Q("13/2"), 7, 9, 11]
     e.controls["degree"].value = 3
     assert e.degree == 3 and e.controls["selected"].max == len(e.knots) - 5
-    labels = [(t.get_position()[0], t.get_text()) for t in e._knot_labels if t.get_visible()]
+    labels = e.knot_labels
     assert labels == [(2.0, "2"), (4.0, "4"), (5.0, "5"), (6.5, "13/2"), (7.0, "7"), (9.0, "9"), (11.0, "11")]
     assert [seg[0][0] for seg in e.artists["knot_ticks"].get_segments()] == [x for x, _ in labels]
+    drawn = e.artists["knot_labels"]
+    assert len(drawn.get_paths()) == len(labels)
+    assert [float(x) for x, _y in drawn.get_offsets()] == [x for x, _ in labels]
     e.update(knots=[0, 0, 0, 1, 1, 1])
-    assert [t.get_text() for t in e._knot_labels if t.get_visible()] == ["0", "1"], "unused labels are hidden"
+    assert [text for _x, text in e.knot_labels] == ["0", "1"] and len(drawn.get_paths()) == 2
+
+
+def test_basis_knot_labels_are_drawn_under_their_ticks():
+    e = W.basis_explorer(knots=[0, 0, 0, 1, 2, Q("5/2"), 4, 4, 4])
+    e.canvas.draw()
+    img = np.asarray(e.canvas.get_renderer().buffer_rgba())[..., :3].astype(int)
+    height = img.shape[0]
+    _x0, y_bottom = e.kax.transAxes.transform((0, 0))  # the knot axis line, in pixels from the bottom
+    band = img[height - int(y_bottom) + 3: height - int(y_bottom) + 20]  # rows just under the ticks
+    dark = band.sum(axis=2) < 300
+    assert [t for _x, t in e.knot_labels] == ["0", "1", "2", "5/2", "4"]
+    widths = {}
+    for x, text in e.knot_labels:
+        px = e.kax.transData.transform((x, 0))[0]
+        cols = np.nonzero(dark[:, int(px) - 14: int(px) + 15].any(axis=0))[0] + int(px) - 14
+        assert len(cols), f"no pixels of the label {text!r} under the knot at x = {x}"
+        assert abs((cols.min() + cols.max()) / 2 - px) <= 1.5, f"label {text!r} is not centred under its tick"
+        widths[text] = cols.max() - cols.min() + 1
+    assert widths["5/2"] > 2 * widths["4"], f"'5/2' should be about three digits wide: {widths}"
+
+
+def test_basis_label_outlines_are_cached_within_bounds():
+    e = W.basis_explorer()
+    first = e._label_path("7")
+    assert e._label_path("7") is first, "the outline of a label is made once"
+    for k in range(300):  # a drag without snapping: a new label at every frame
+        e._label_path(f"{k / 7:.4f}")
+    assert 0 < len(e._label_paths) <= 256
 
 
 @pytest.mark.parametrize("text, message", [("0, 2, 1", "non-decreasing"), ("0, a, 1", "must be a number"),

@@ -5,7 +5,8 @@
 
 nbgrader installs JupyterLab extensions for instructors (create assignment, formgrader, course
 list) and for an exchange this course does not use (assignment list); students should not see them.
-For this launch only, they are disabled:
+For this launch only, they are disabled (with the plugins the course turns off in its environment,
+see ``tools/configure_lab.py``):
 
 * the lab plugins, by a ``labconfig/page_config.json`` with ``disabledExtensions`` in a temporary
   configuration folder put first on ``JUPYTER_CONFIG_PATH``;
@@ -36,6 +37,10 @@ DISABLED_LAB_EXTENSIONS = (
     "@jupyter/nbgrader:assignment-list",
     "@jupyter/nbgrader:menu",
 )
+# ... and the plugins the course turns off in its environment (tools/configure_lab.py), in case the
+# environment was made without it
+from configure_lab import COURSE_DISABLED_PLUGINS  # noqa: E402
+
 DISABLED_SERVER_EXTENSIONS = (
     "nbgrader.server_extensions.formgrader",
     "nbgrader.server_extensions.course_list",
@@ -47,7 +52,7 @@ def write_student_config(folder: pathlib.Path) -> pathlib.Path:
     """Write the page config that disables the instructor extensions into ``folder``; return it."""
     labconfig = pathlib.Path(folder) / "labconfig"
     labconfig.mkdir(parents=True, exist_ok=True)
-    page = {"disabledExtensions": {name: True for name in DISABLED_LAB_EXTENSIONS}}
+    page = {"disabledExtensions": {name: True for name in DISABLED_LAB_EXTENSIONS + COURSE_DISABLED_PLUGINS}}
     (labconfig / "page_config.json").write_text(json.dumps(page, indent=1) + "\n", encoding="utf-8")
     return labconfig / "page_config.json"
 

@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""Apply the course's JupyterLab configuration to the current Python environment, or check it.
+
+    python tools/configure_lab.py           # apply (``make lab`` and ``make test`` do it)
+    python tools/configure_lab.py --check   # exit status 1 if it is not in effect
+
+One JupyterLab plugin is turned off, for the environment only (``sys.prefix``; the user's own
+configuration is not touched), with JupyterLab's own command ``jupyter labextension disable``:
+
+* ``@jupyterlab/application-extension:faviconbusy`` swaps the page's icon whenever the kernel turns
+  busy and again when it turns idle. The kernel does that for every message it handles, and an
+  explorer being dragged sends one per mouse move, so the browser reloads its icon about sixty
+  times a second; on a two-core machine that costs a dragged explorer about a quarter of its frame
+  rate (README, "Benchmarks"). The kernel's state stays visible in the notebook's toolbar and in
+  the status bar.
+
+Undo with ``jupyter labextension enable @jupyterlab/application-extension:faviconbusy``, or in
+JupyterLab's Plugin Manager.
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+
+COURSE_DISABLED_PLUGINS = ("@jupyterlab/application-extension:faviconbusy",)
+
+
+def disabled_plugins() -> dict:
+    """The plugins the environment's JupyterLab page configuration disables (name -> True)."""
+    from jupyterlab_server.config import get_static_page_config
+
+    config = get_static_page_config(level="all") or {}
+    disabled = config.get("disabledExtensions", {})
+    if isinstance(disabled, list):  # older files list the names
+        disabled = {name: True for name in disabled}
+    return {name: True for name, off in disabled.items() if off is True}
+
+
+def missing() -> list[str]:
+    """The course's plugins that are still enabled."""
+    off = disabled_plugins()
+    return [name for name in COURSE_DISABLED_PLUGINS if name not in off]
+
+
+def apply() -> None:
+    """Disable the course's plugins at the environment level with ``jupyter labextension disable``."""
+    for name in missing():
+        cmd = [sys.executable, "-m", "jupyterlab.labextensions", "disable", "--level=sys_prefix", name]
+        done = subprocess.run(cmd, capture_output=True, text=True)
+        if done.returncode != 0:
+            raise RuntimeError(f"`{' '.join(cmd)}` failed with exit status {done.returncode}:\n{done.stderr}")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--check", action="store_true", help="only check; exit status 1 if not in effect")
+    args = ap.parse_args(argv)
+    if not args.check:
+        apply()
+    left = missing()
+    if left:
+        print("configure_lab: JupyterLab plugins still enabled in this environment: " + ", ".join(left)
+              + f". Run: {sys.executable} tools/configure_lab.py", file=sys.stderr)
+        return 1
+    print("configure_lab: the course's JupyterLab configuration is in effect "
+          f"({', '.join(COURSE_DISABLED_PLUGINS)} off).")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
