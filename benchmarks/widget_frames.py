@@ -14,6 +14,11 @@ For the de Casteljau and the de Boor explorers, with 4 to 10 control points (exa
 * ``anim``: one frame as Play and a drag make it (``update`` while an animation runs: compute, draw and
   push the full image at once, no frame held back by ``MIN_FRAME_S``), measured in a third pass.
 
+A second table gives, for each of the nine explorers in its default state, the median time of a
+dragged frame: a mouse press on a handle (the second control point, or an interior knot of the basis
+explorer) and ``--frames`` motion events sent through the canvas's event callbacks, each of which
+moves the handle, recomputes, draws and pushes the full image as during a drag in the browser.
+
 The canvas is set up as with a connected JupyterLab (``syncing_data_url = False``: ipympl stops
 re-encoding a full data URL once a front end has said it is there). Target: median frame <= 20 ms.
 The machine's load is printed, since other processes change the figures.
@@ -115,6 +120,46 @@ def measure(make, t_range, frames):
     return n, ms(frame), p90, ms(update), ms(draw), ms(render), ms(cpu), ms(anim)
 
 
+EXPLORERS = {
+    "casteljau": W.casteljau_explorer, "subdivision": W.subdivision_explorer, "elevation": W.elevation_explorer,
+    "derivative": W.derivative_explorer, "weights": W.weights_explorer, "basis": W.basis_explorer,
+    "deboor": W.deboor_explorer, "insertion": W.knot_insertion_explorer, "nurbs": W.nurbs_explorer,
+}
+
+
+def measure_drag(kind, frames):
+    """Median ms of one dragged frame of the explorer ``kind`` (see the module docstring)."""
+    from matplotlib.backend_bases import MouseEvent
+
+    e = EXPLORERS[kind]()
+    e.canvas.syncing_data_url = False
+    e.canvas.draw()
+    _name, ax, pts, horizontal = e._handles()[0]
+    pts = np.asarray(pts, dtype=float)
+    index = len(pts) // 2 if kind == "basis" else (1 if len(pts) > 2 else 0)
+    x, y = ax.transData.transform(pts[index])
+
+    def mouse(name, px, py):
+        e.canvas.callbacks.process(name, MouseEvent(name, e.canvas, px, py, button=1))
+
+    mouse("button_press_event", x, y)
+    if e._drag is None:
+        raise RuntimeError(f"{kind}: the press at the handle did not start a drag")
+    times, min_frame = [], W.MIN_FRAME_S
+    W.MIN_FRAME_S = 0.0
+    try:
+        for i in range(frames):
+            dx, dy = (i % 10) * 0.6, 0.0 if horizontal else -(i % 10) * 0.5
+            t0 = time.perf_counter()
+            mouse("motion_notify_event", x + dx, y + dy)
+            times.append(time.perf_counter() - t0)
+        mouse("button_release_event", x, y)
+    finally:
+        W.MIN_FRAME_S = min_frame
+    e.close()
+    return 1000 * statistics.median(times)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--frames", type=int, default=60, help="frames per case (default 60)")
@@ -137,6 +182,9 @@ def main(argv=None):
     print(f"target: median frame <= {TARGET_MS:.0f} ms; worst median here (frame or anim) {worst:.1f} ms wall clock "
           f"({'met' if worst <= TARGET_MS else 'not met'}), {worst_cpu:.1f} ms of CPU time "
           f"({'met' if worst_cpu <= TARGET_MS else 'not met'})")
+    print()
+    print(f"dragged frame of each explorer (default state, {args.frames} motion events), median ms:")
+    print("  " + "  ".join(f"{kind} {measure_drag(kind, args.frames):.1f}" for kind in EXPLORERS))
     return 0
 
 
