@@ -81,6 +81,50 @@
   text_value: true
   tolerance: 0
   erratum: null
+- id: bensid-lemma2.1-hypothesis
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§2.4.1, preuve du lemme 2.1"
+  chapter: 02_de_casteljau
+  label: "range of i in the induction hypothesis at rank r - 1"
+  what: >-
+    The induction step builds b_i^r = (1-t) b_i^{r-1} + t b_{i+1}^{r-1} for 0 ≤ i ≤ n - r, so it reads
+    the points of level r - 1 up to the index n - r + 1 and needs the hypothesis there. The range is
+    found for n = 1..6 and r = 1..n by one de Casteljau step applied to placeholder points of level
+    r - 1: the largest index it reads, minus n - r, is the same constant for every n and r.
+  text_says: >-
+    On suppose que le résultat est vrai jusqu'au rang r-1 : b_i^{r-1}(t) = Σ_{j=i}^{i+r-1} b_j
+    B_{j-i,r-1}(t) avec : 0 ≤ r ≤ n et 0 ≤ i ≤ n - r
+  value_type: text
+  inputs: {nmax: 6}
+  compute: >-
+    (lambda offsets: '0 ≤ i ≤ ' + str(sympy.Symbol('n') - sympy.Symbol('r') + offsets.pop()) if len(offsets) == 1
+    else 'no single range')({max(k for k, c in enumerate(previous) if any(sympy.sympify(p).has(c) for p in
+    bezier.de_casteljau_levels(previous, t)[1])) - (n - r) for n in range(1, nmax + 1) for r in range(1, n + 1)
+    for previous in [list(sympy.symbols('c0:%d' % len(bezier.de_casteljau_levels(list(sympy.symbols('b0:%d' % (n + 1))),
+    t)[r - 1])))]})
+  text_value: "0 ≤ i ≤ n - r"
+  tolerance: 0
+  erratum:
+    kind: index
+    correct: "0 ≤ i ≤ n - r + 1"
+    note: >-
+      the hypothesis is used for b_{i+1}^{r-1} with i up to n - r, that is up to the index n - r + 1 =
+      n - (r - 1), the whole of level r - 1; with the printed range the last point b_{n-r}^r of level r
+      is not covered (it needs b_{n-r+1}^{r-1}, the only point of level r - 1 that involves b_n). The
+      step also needs r ≥ 1, not 0 ≤ r ≤ n. The lemma itself is right.
+    correct_says: >-
+      On suppose que le résultat est vrai au rang r-1 : b_i^{r-1}(t) = Σ_{j=i}^{i+r-1} b_j B_{j-i,r-1}(t)
+      avec : 1 ≤ r ≤ n et 0 ≤ i ≤ n - r + 1
+    evidence: >-
+      (lambda offsets: '0 ≤ i ≤ ' + str(sympy.Symbol('n') - sympy.Symbol('r') + offsets.pop()) if len(offsets) == 1
+      else 'no single range')({min(i for i, p in enumerate(levels[r - 1]) if sympy.sympify(p).has(last)) - (n - r)
+      for n in range(1, nmax + 1) for last, levels in [(sympy.Symbol('b%d' % n),
+      bezier.de_casteljau_levels(list(sympy.symbols('b0:%d' % (n + 1))), t))] for r in range(1, n + 1)
+      if sympy.sympify(levels[r][n - r]).has(last)})
+    evidence_note: >-
+      in the triangle of symbolic points b_0..b_n (n = 1..6) the last point b_{n-r}^r of every level r
+      involves b_n, and the first point of level r - 1 that involves b_n has the index (n - r) + 1
 - id: bensid-ex2.2-levels
   seed: 002_53639c3e11faf8c4.txt
   text: Bensid

@@ -221,7 +221,7 @@
   tolerance: 0
   erratum: null
 
-# ---------------------------------------------------------------- Bensid §2.7.2, §2.9 (exemple 2.4)
+# ---------------------------------------------------------------- Bensid §2.7.2, §2.9 (théorème 2.4, exemple 2.4)
 - id: bensid-2.7.2-tangents
   seed: 002_53639c3e11faf8c4.txt
   text: Bensid
@@ -248,6 +248,62 @@
   tolerance: 0
   implied: true
   erratum: null
+- id: bensid-thm2.4-orders
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§2.9.1, théorème 2.4"
+  chapter: 04_derivatives_and_continuity
+  label: "the orders r of the derivatives compared in théorème 2.4"
+  what: >-
+    Théorème 2.4 states "P est C^k ⇔ B_i^{(r)}(t_i) = B_{i-1}^{(r)}(t_i)" without saying which r (the same
+    letter also counts the pieces, t_r = β). Value: the reading (equal derivatives of the order k only, or
+    of every order 0, …, k) that says C^k exactly when bezier.continuity does, for the left cubic p = (0, 0),
+    (1, 1), (2, 1), (3, 0) on [0, 1] and four right cubics on [1, 2], six (pair, k) cases in all: a C^2 pair
+    (k = 2); a C^1 pair that is not C^2 (k = 1, 2); the C^2 partner moved up by (0, 1), a gap with equal
+    first and second derivatives (k = 1, 2); a continuous pair with equal second but different first
+    derivatives (k = 2).
+  text_says: "P est C^k ⇔ B_i^{(r)}(t_i) = B_{i-1}^{(r)}(t_i) (r not quantified; read as the order k)"
+  value_type: text
+  inputs:
+    p: [[0, 0], [1, 1], [2, 1], [3, 0]]
+    cases:
+      - [[[3, 0], [4, -1], [5, -3], [6, 0]], 2]
+      - [[[3, 0], [4, -1], [4, -2], [6, 0]], 1]
+      - [[[3, 0], [4, -1], [4, -2], [6, 0]], 2]
+      - [[[3, 1], [4, 0], [5, -2], [6, 1]], 1]
+      - [[[3, 1], [4, 0], [5, -2], [6, 1]], 2]
+      - [[[3, 0], [5, -2], [7, -5], [8, 0]], 2]
+  compute: >-
+    (lambda rows: 'for r = k only' if all(single == truth for single, full, truth in rows) else ('for all 0 ≤ r ≤ k'
+    if all(full == truth for single, full, truth in rows) else 'neither'))([(list(bezier.derivative(p, 1, k)) ==
+    list(bezier.derivative(q, 0, k)), all(list(bezier.derivative(p, 1, r)) == list(bezier.derivative(q, 0, r)) for r
+    in range(k + 1)), bezier.continuity(p, q, (0, 1), (1, 2)).C >= k) for q, k in cases])
+  text_value: for r = k only
+  tolerance: 0
+  erratum:
+    kind: claim
+    correct: for all 0 ≤ r ≤ k
+    note: >-
+      read with the single order r = k the equivalence is false for k ≥ 1: the right cubic (3, 1), (4, 0),
+      (5, -2), (6, 1) has the same first and second derivatives at t = 1 as the left cubic, (3, -3) and
+      (0, -6), yet starts at (3, 1) instead of (3, 0), so P is not even continuous; and (3, 0), (5, -2),
+      (7, -5), (8, 0) meets it with equal second derivatives but the first derivatives (3, -3) and (6, -6),
+      so P is C^0 only. The proof has the right range ("∀ 0 ≤ r ≤ k, P^{(r)} est continue"): every order
+      from 0 to k must match, at every interior breakpoint. The letter r is also the number of pieces in
+      the same statement (t_r = β, 0 ≤ j ≤ r - 1), and the statement writes i where the proof mostly writes j.
+    correct_says: >-
+      P (composée de B_0, …, B_{m-1} sur [t_j, t_{j+1}]) est C^k ⇔ B_j^{(r)}(t_j) = B_{j-1}^{(r)}(t_j) pour tout
+      0 ≤ r ≤ k et tout 1 ≤ j ≤ m - 1
+    evidence: >-
+      (lambda rows: 'for r = k only' if all(single == truth for single, full, truth in rows) else ('for all 0 ≤ r ≤ k'
+      if all(full == truth for single, full, truth in rows) else 'neither'))([(all(sympy.diff(d, t, k).subs(t, 1) == 0
+      for d in D), all(sympy.diff(d, t, r).subs(t, 1) == 0 for d in D for r in range(k + 1)), all(sympy.rem(d, (t -
+      1)**(k + 1), t) == 0 for d in D)) for q, k in cases for D in [[sympy.expand(a - b) for a, b in
+      zip(bezier.bernstein_sum(p, t), bezier.bernstein_sum(q, t - 1))]]])
+    evidence_note: >-
+      with sympy on the global parameter: D(t) = (left Bernstein form on [0, 1]) - (right Bernstein form on
+      [1, 2]); P is C^k at t = 1 exactly when (t - 1)^(k+1) divides D (polynomial remainder 0), and only the
+      condition on all orders 0..k of the derivatives of D at t = 1 matches that in all six cases
 - id: bensid-ex2.4-joints
   seed: 002_53639c3e11faf8c4.txt
   text: Bensid
@@ -396,6 +452,56 @@
   tolerance: 0
   implied: true
   erratum: null
+- id: notes-2.6-c1-direction
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.6 (figure 2.14)"
+  chapter: 04_derivatives_and_continuity
+  label: "the C^1 condition on the legs at p_3 = q_0"
+  what: >-
+    The Notes call two cubics with p_3 = q_0 C^1 "if line segments p_2 - p_3 and q_0 - q_1 are collinear
+    and of equal length". Value: the condition on the legs that matches C^1 (bezier.continuity) at each of
+    three joints of p = (0, 0), (1, 1), (2, 1), (3, 0) with q_1 = (4, -1) (the C^2 pair), q_1 = (2, 1) = p_2
+    (the right piece turns back along the same leg) and q_1 = (5, -3) (a leg twice as long).
+  text_says: "C^1 if line segments p_2 - p_3 and q_0 - q_1 are collinear and of equal length"
+  value_type: text
+  inputs:
+    p: [[0, 0], [1, 1], [2, 1], [3, 0]]
+    qs:
+      - [[3, 0], [4, -1], [5, -3], [6, 0]]
+      - [[3, 0], [2, 1], [5, -3], [6, 0]]
+      - [[3, 0], [5, -3], [5, -3], [6, 0]]
+    ps: [[x0, y0], [x1, y1], [x2, y2], [x3, y3]]
+    qc: [[x3, y3], ["x3 + s*(x3 - x2)", "y3 + s*(y3 - y2)"], [x4, y4], [x5, y5]]
+    s: s
+  compute: >-
+    (lambda J: 'collinear and of equal length' if all(((a[0] * b[1] - a[1] * b[0] == 0 and sum(a * a) == sum(b * b))
+    == (bezier.continuity(p, q).C >= 1)) for q, a, b in J) else ('q_1 - q_0 = p_3 - p_2' if all((list(a) == list(b))
+    == (bezier.continuity(p, q).C >= 1) for q, a, b in J) else 'neither'))([(q, Q(p[3]) - Q(p[2]), Q(q[1]) - Q(q[0])) for q in qs])
+  text_value: collinear and of equal length
+  tolerance: 0
+  erratum:
+    kind: claim
+    correct: q_1 - q_0 = p_3 - p_2
+    note: >-
+      collinear legs of equal length also allow q_1 = p_2, where the right piece leaves along the leg it
+      arrived on: P'(1) = 3(p_3 - p_2) = (3, -3) but Q'(0) = 3(q_1 - q_0) = (-3, 3), opposite vectors, so
+      the joint is not C^1 (not even G^1). The text's own definition asks for the same tangent vector "in
+      magnitude as well as in direction": the legs must be equal as vectors, with p_2 and q_1 on opposite
+      sides of the joint. (Equal length is right as it stands for two pieces of the same degree on
+      parameter intervals of the same length, the case of figure 2.14.)
+    correct_says: >-
+      C^1 if q_1 - q_0 = p_3 - p_2: the segments collinear, of equal length and pointing the same way (p_2
+      and q_1 on opposite sides of p_3 = q_0)
+    evidence: >-
+      (lambda lengths, c1: 'q_1 - q_0 = p_3 - p_2' if c1 == [1] and set(lengths) > set(c1) else 'collinear and of
+      equal length')(sympy.solve(sum((qc[1][k] - qc[0][k])**2 - (ps[3][k] - ps[2][k])**2 for k in range(2)), s),
+      [d[s] for d in sympy.solve([sympy.diff(a, t).subs(t, 1) - sympy.diff(c, t).subs(t, 0) for a, c in
+      zip(bezier.bernstein_sum(ps, t), bezier.bernstein_sum(qc, t))], s, dict=True)])
+    evidence_note: >-
+      for symbolic cubics with q_0 = p_3 and q_1 = p_3 + s(p_3 - p_2), any point on the line of the leg:
+      the text's equal length gives s = ±1, while sympy's derivatives of the Bernstein forms at the joint
+      are equal for s = 1 only
 - id: notes-2.6-endpoint-curvature
   seed: 000_7c3109991c11d6ed.txt
   text: Notes

@@ -137,6 +137,47 @@
   text_value: [0, 0]
   tolerance: 0
   erratum: null
+- id: notes-2.10-new-parameter
+  seed: 000_7c3109991c11d6ed.txt
+  text: Notes
+  section: "§2.10"
+  chapter: 05_rational_bezier
+  label: "the parameter of the curve with the weights b^i w_i"
+  what: >-
+    After the substitution t = bu/((1-u) + bu) the Notes print the reweighted curve with the factors
+    (1-t)^{n-i} t^i. Value: the parameter v at which the curve with the weights b^i w_i equals X(t) for
+    t = bu/((1-u) + bu), found among v = t and v = u, for the quarter circle (1, 0), (1, 1), (0, 1),
+    w = 1, 1, 2 and symbolic b and u.
+  text_says: >-
+    X(t) = [C(n,0)(b^0 w_0)P_0(1-t)^n + C(n,1)(b^1 w_1)P_1(1-t)^{n-1}t + … + C(n,n)(b^n w_n)P_n t^n] /
+    [C(n,0) b^0 w_0 (1-t)^n + C(n,1) b^1 w_1 (1-t)^{n-1}t + … + C(n,n) b^n w_n t^n]
+  value_type: text
+  inputs: {P: [[1, 0], [1, 1], [0, 1]], W: [1, 1, 2], b: b, u: u}
+  compute: >-
+    (lambda T: next((str(v) for v in (t, u) if all(sympy.simplify(sympy.sympify(a).subs(t, T) - c) == 0 for a, c in
+    zip(rational.rational_de_casteljau(P, rational.reparametrize(W, b), v), rational.rational_de_casteljau(P, W, T)))),
+    'neither'))(rational.reparametrized_parameter(u, b))
+  text_value: t
+  tolerance: 0
+  erratum:
+    kind: formula
+    correct: u
+    note: >-
+      multiplying numerator and denominator by ((1-u) + bu)^n turns (1-t)^{n-i} t^i into b^i (1-u)^{n-i} u^i,
+      so the reweighted curve is a function of the new parameter u. Read with t, the formula says that the
+      weights b^i w_i give the same point at the same parameter, which is false for b ≠ 1: with b = 2 the
+      quarter circle passes through (3/5, 4/5) at t = 1/2, the reweighted curve through (5/13, 12/13). The
+      point set is the same; the parameter is not.
+    correct_says: >-
+      X(t) = [C(n,0)(b^0 w_0)P_0(1-u)^n + C(n,1)(b^1 w_1)P_1(1-u)^{n-1}u + … + C(n,n)(b^n w_n)P_n u^n] /
+      [C(n,0) b^0 w_0 (1-u)^n + C(n,1) b^1 w_1 (1-u)^{n-1}u + … + C(n,n) b^n w_n u^n], t = bu/((1-u) + bu)
+    evidence: >-
+      (lambda T: next((str(v) for v in (t, u) if all(sympy.simplify(bernstein.bernstein(i, n, T) * ((1 - u) + b * u)**n
+      - b**i * bernstein.bernstein(i, n, v).subs(t, T)) == 0 for n in range(1, 5) for i in range(n + 1))),
+      'neither'))(b * u / ((1 - u) + b * u))
+    evidence_note: >-
+      term by term, for n = 1, …, 4 and every i: B_i^n(t) ((1-u) + bu)^n at t = bu/((1-u) + bu) equals
+      b^i B_i^n(v) for v = u (and not for v = t), from the Bernstein polynomials
 
 # ---------------------------------------------------------------- Notes §2.11 (circular arcs)
 - id: notes-2.11-e-90

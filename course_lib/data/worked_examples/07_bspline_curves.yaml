@@ -455,6 +455,45 @@
   text_value: true
   tolerance: 0
   erratum: null
+- id: bensid-thm5.1-proof-repeated-sum
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§5.7, théorème 5.1 (preuve)"
+  chapter: 07_bspline_curves
+  label: "the line after \"car : t̂ = t̂_{s+1}\" for exemple 5.4 at t = 5/2"
+  what: >-
+    After "(car : t̂ = t̂_{s+1})" the proof writes Σ_{i=0}^{s-d} b_i N̂_{i,d} + M + Σ_{i=s}^{n} b_i N̂_{i,d} + M,
+    where M = Σ_{i=s-d+1}^{s} (b_i (t̂ - t̂_i)/(t̂_{i+d+1} - t̂_i) + b_{i-1} (t̂_{i+d+1} - t̂)/(t̂_{i+d+1} - t̂_i)) N̂_{i,d}:
+    the middle sum appears twice, and the renumbered last block has N̂_{i,d} for N̂_{i+1,d}. Value: that
+    line for exemple 5.4 (d = 2, n = 3, t̂ = 2, s = 3, new knots (0, 0, 0, 1, 2, 3, 3, 3)) at t = 5/2, where
+    N̂_{0,2}, …, N̂_{4,2} = 0, 0, 1/8, 5/8, 1/4 and the two brackets of M are (10, 12) and (14, 8).
+  text_says: >-
+    = Σ_{i=0}^{s-d} b_i N̂_{i,d}(t) + Σ_{i=s-d+1}^{s} (…) N̂_{i,d}(t) + Σ_{i=s}^{n} b_i N̂_{i,d}(t) + Σ_{i=s-d+1}^{s} (…) N̂_{i,d}(t)
+  inputs: {b: [[0, 0], [6, 12], [12, 12], [16, 4]], U: [0, 0, 0, 1, 3, 3, 3], Uh: [0, 0, 0, 1, 2, 3, 3, 3],
+           d: 2, s: 3, tnew: 2, u: "5/2"}
+  compute: "bspline.de_boor(b, U, d, u)"
+  text_value:
+    - "0*0 + 6*0 + (2/3*12 + 1/3*6)*(1/8) + (1/2*16 + 1/2*12)*(5/8) + 16*(5/8) + (2/3*12 + 1/3*6)*(1/8) + (1/2*16 + 1/2*12)*(5/8)"
+    - "0*0 + 12*0 + (2/3*12 + 1/3*12)*(1/8) + (1/2*4 + 1/2*12)*(5/8) + 4*(5/8) + (2/3*12 + 1/3*12)*(1/8) + (1/2*4 + 1/2*12)*(5/8)"
+  tolerance: 0
+  erratum:
+    kind: formula
+    correct: [14, "15/2"]
+    note: >-
+      the line is Σ_{i=0}^{s-d} b_i N̂_{i,d} + M + Σ_{i=s}^{n} b_i N̂_{i+1,d}, with M once: the b_s term joins
+      the shifted last block Σ_{i=s+1}^{n} b_i N̂_{i+1,d}, which the next line rightly writes
+      Σ_{i=s+1}^{n+1} b_{i-1} N̂_{i,d}. As printed the line gives (30, 31/2) at t = 5/2 instead of
+      B(5/2) = (14, 15/2).
+    correct_says: >-
+      = Σ_{i=0}^{s-d} b_i N̂_{i,d}(t) + Σ_{i=s-d+1}^{s} (…) N̂_{i,d}(t) + Σ_{i=s}^{n} b_i N̂_{i+1,d}(t)
+    evidence: >-
+      [sum(b[i][c] * bspline.basis(i, d, Uh, u) for i in range(s - d + 1))
+      + sum(((tnew - Uh[i]) / (Uh[i + d + 1] - Uh[i]) * b[i][c] + (Uh[i + d + 1] - tnew) / (Uh[i + d + 1] - Uh[i]) * b[i - 1][c])
+      * bspline.basis(i, d, Uh, u) for i in range(s - d + 1, s + 1))
+      + sum(b[i][c] * bspline.basis(i + 1, d, Uh, u) for i in range(s, len(b))) for c in range(2)]
+    evidence_note: >-
+      the corrected line term by term, with Cox–de Boor values N̂_{i,2}(5/2) on the new knots (the course
+      value is the de Boor algorithm on the old knots)
 - id: bensid-thm5.1-restated-alpha
   seed: 002_53639c3e11faf8c4.txt
   text: Bensid

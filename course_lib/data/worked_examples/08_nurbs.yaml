@@ -388,6 +388,36 @@
       (lambda N: sum(w[i] * b[i][1] * N[i] for i in range(5)) / sum(w[i] * N[i] for i in range(5)))(
       bspline.basis_all(d, U, s))
     evidence_note: the definition B(t) = Σ w_i b_i N_{i,3}(t) / Σ w_i N_{i,3}(t) with Cox–de Boor basis values at 2.7
+- id: bensid-ex6.2-b43-parentheses
+  seed: 002_53639c3e11faf8c4.txt
+  text: Bensid
+  section: "§6.3, exemple 6.2"
+  chapter: 08_nurbs
+  label: "b_4^3 by its printed formula line"
+  what: >-
+    The formula line of b_4^3 is printed (1 - α_4^3 w_3^2 b_3^2 + α_4^3 w_4^2 b_4^2)/w_4^3, without the
+    parentheses of (1 - α_4^3) that the formula of §6.3.1, the lines of b_i^1 and b_i^2 and the next line
+    (with numbers) all have. Read as printed, b_3^2 gets the factor -α_4^3 w_3^2 instead of
+    (1 - α_4^3) w_3^2 and a lone 1 is added to each coordinate. Value: that line with the exact level-2
+    values α_4^3 = 3/7, w_3^2 = 1241/660, b_3^2 = (5821/1241, -34/73), w_4^2 = 11449/6240,
+    b_4^2 = (51221/11449, -14542/11449) and w_4^3 = 894073/480480.
+  text_says: "b_4^3 = (1 - α_4^3 w_3^2 b_3^2 + α_4^3 w_4^2 b_4^2) / w_4^3"
+  inputs: *ex62
+  compute: "nurbs.de_boor_levels(b, w, U, d, s).points[3][4]"
+  text_value:
+    - "(1 - 3/7*1241/660*5821/1241 + 3/7*11449/6240*51221/11449)/(894073/480480)"
+    - "(1 - 3/7*1241/660*(-34/73) + 3/7*11449/6240*(-14542/11449))/(894073/480480)"
+  tolerance: 0
+  erratum:
+    kind: formula
+    correct: ["4111829/894073", "-720334/894073"]
+    note: >-
+      the step is b_4^3 = ((1 - α_4^3) w_3^2 b_3^2 + α_4^3 w_4^2 b_4^2)/w_4^3, as the next line computes it;
+      as printed the line gives (354621, 180930)/894073 ≈ (0.39664, 0.20237) instead of B(2.7) ≈ (4.599, -0.80568).
+    correct_says: "b_4^3 = ((1 - α_4^3) w_3^2 b_3^2 + α_4^3 w_4^2 b_4^2) / w_4^3"
+    evidence: "(lambda h: [h[0] / h[2], h[1] / h[2]])(bspline.de_boor(rational.homogeneous(b, w), U, d, s))"
+    evidence_note: >-
+      the polynomial de Boor algorithm on the homogeneous points (w_i b_i, w_i) at 2.7, projected (x/w, y/w)
 - id: bensid-6.3.1-loop-indices
   seed: 002_53639c3e11faf8c4.txt
   text: Bensid
