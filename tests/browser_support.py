@@ -27,18 +27,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 DEMO = ROOT / "tests" / "data" / "explorers_demo.ipynb"
 ARTIFACTS = ROOT / "artifacts" / "browser"
 
+sys.path.insert(0, str(ROOT / "tools"))
+from configure_lab import COURSE_DISABLED_PLUGINS  # noqa: E402  (the plugins the course turns off)
 
-def _course_disabled_plugins():
-    """``COURSE_DISABLED_PLUGINS`` of ``tools/configure_lab.py`` (loaded from its file)."""
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("configure_lab", ROOT / "tools" / "configure_lab.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module.COURSE_DISABLED_PLUGINS
-
-
-COURSE_DISABLED_PLUGINS = _course_disabled_plugins()
 INSTALL_HINT = "sudo apt-get update && sudo apt-get install -y chromium chromium-driver"
 CHROMIUM_CANDIDATES = ("/usr/bin/chromium", "/usr/bin/chromium-browser", "/snap/bin/chromium")
 CHROMIUM_ARGS = [

@@ -12,7 +12,7 @@ a temporary copy of the notebooks), opens ``tests/data/explorers_demo.ipynb`` an
   (its readout text; for the drag, the kernel's coordinates of exactly the dragged point).
 
 It also checks that JupyterLab runs with the course's configuration (``tools/configure_lab.py``: the
-busy favicon, which the browser reloads for every message the kernel handles, is off).
+busy favicon, which changes twice for every message the kernel handles, is off).
 
 While playing and while dragging it counts the images ipympl draws on the canvas and prints frames per
 second (a measurement, asserted only to be > 0), for the nine explorers of the demo page and for every
@@ -384,7 +384,7 @@ def test_chapter_discovery(tmp_path):
 
 def test_course_lab_configuration_is_in_effect(demo):
     """The JupyterLab of the course's environment runs without the plugins tools/configure_lab.py turns
-    off (the busy favicon, reloaded by the browser for every message the kernel handles), so the frame
+    off (the busy favicon, changed twice for every message the kernel handles), so the frame
     rates below are those of the course's configuration."""
     names = list(B.COURSE_DISABLED_PLUGINS)
     found = demo.page.evaluate(B.LAB_PLUGINS, names)
