@@ -500,7 +500,12 @@ class Explorer:
         for k, v in changes.items():
             new[k] = self._normalize(k, v, {**new, **changes})
         new = self._adjust(new, set(changes))
-        changed = {k for k in new if not _same(new[k], self._state[k])} | set(changes)
+        moved = {k for k in new if not _same(new[k], self._state[k])}
+        if not moved and self._drag is not None:
+            # a mouse move that leaves the dragged handle where it was (on the same grid point
+            # while snapping): the frame would be the one already shown
+            return self
+        changed = moved | set(changes)
         derived = self._compute(new, changed)
         self._state = new
         self._derived = derived

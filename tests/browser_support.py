@@ -387,6 +387,21 @@ def kernel_json(page, code, timeout=60):
     raise AssertionError(f"no output from the kernel for {code!r}: {out!r}")
 
 
+SNAP_CODE = (
+    "import json\n"
+    "from course_lib import widgets as _w\n"
+    "_e = [e for e in _w.live_explorers() if e._uid == {uid!r}][0]\n"
+    "_was = bool(_e.state()['snap'])\n"
+    "_e.update(snap={on!r})\n"
+    "print(json.dumps(_was))\n"
+)
+
+
+def set_snap(page, uid, on: bool) -> bool:
+    """Turn the grid snapping of the explorer ``uid`` on or off (in the kernel); return what it was."""
+    return bool(kernel_json(page, SNAP_CODE.format(uid=uid, on=bool(on))))
+
+
 DESCRIBE_CODE = (
     "import json\n"
     "from course_lib import widgets as _w\n"

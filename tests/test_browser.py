@@ -14,8 +14,9 @@ a temporary copy of the notebooks), opens ``tests/data/explorers_demo.ipynb`` an
 It also checks that JupyterLab runs with the course's configuration (``tools/configure_lab.py``: the
 busy favicon, which changes twice for every message the kernel handles, is off).
 
-While playing and while dragging it counts the images ipympl draws on the canvas and prints frames per
-second (a measurement, asserted only to be > 0), for the nine explorers of the demo page and for every
+While playing and while dragging (with snapping off, so that every mouse move changes the figure) it
+counts the images ipympl draws on the canvas and prints frames per second (a measurement, asserted only
+to be > 0), for the nine explorers of the demo page and for every
 explorer of every chapter notebook (fewer explorers per page, as a student meets them); the figures also
 go to ``artifacts/browser/frame_rates.json``. Screenshots go to ``artifacts/browser/``.
 
@@ -116,8 +117,8 @@ def frame_report(request):
         lines.append("the chapter notebooks, where the course embeds them:")
         lines.append(f"  {'chapter, explorer':31s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s}")
         lines += _rate_rows([(f"{r['chapter'][:17]}, {r['kind']}", r["kind"], r) for r in CHAPTER_RATES])
-    lines.append("  (elevation: Play shows one more elevation every 0.5 s by design; drag: the page moves the")
-    lines.append("   mouse once per display frame, ipympl passes at most one move per 33 ms to the kernel)")
+    lines.append("  (elevation: Play shows one more elevation every 0.5 s by design; drag: snapping off, the page")
+    lines.append("   moves the mouse once per display frame, ipympl passes at most one move per 33 ms to the kernel)")
     reporter = request.config.pluginmanager.get_plugin("terminalreporter")
     capture = request.config.pluginmanager.get_plugin("capturemanager")
     with capture.global_and_fixture_disabled():
@@ -308,8 +309,9 @@ def _handle_to_drag(session, explorer):
     handles = [h for h in session.describe() if h["uid"] == explorer["uid"]][0]["handles"]
     assert handles, f"{explorer['kind']}: nothing to drag"
     if explorer["kind"] == "basis":
-        # an interior knot with room on its right
-        inner = [h for h in handles if 0 < h["index"] < len(handles) - 1]
+        # an interior knot with room on its right (a knot is held between its neighbours)
+        inner = [h for h in handles[1:-1] if h["data"][0] < handles[h["index"] + 1]["data"][0]]
+        assert inner, f"basis: no interior knot can move right: {[h['data'][0] for h in handles]}"
         return inner[len(inner) // 2], 28.0, 0.0
     return (handles[1] if len(handles) > 2 else handles[-1]), 26.0, -22.0
 
@@ -331,13 +333,20 @@ def _drag(session, explorer, steps=60):
 def _drag_rate(session, explorer, handle, dx, dy, seconds=2.0):
     """Frames per second while the page itself drags ``handle`` with one mouse event per display
     frame (Playwright's own mouse waits for each event to be handled, so it cannot say how fast the
-    explorer follows a real mouse)."""
+    explorer follows a real mouse). Snapping is off meanwhile, so that every move changes the figure:
+    while snapping, the moves within one grid step leave the point where it is and draw nothing."""
     canvas = session.canvas(explorer)
-    box = canvas.bounding_box()
-    x0, y0 = box["x"] + handle["x"], box["y"] + handle["y"]
-    f0 = B.frames(canvas)
-    run = canvas.evaluate(f"(c) => ({B.SYNTHETIC_DRAG})([c, {x0}, {y0}, {dx}, {dy}, {seconds * 1000}])")
-    return (B.frames(canvas) - f0) / run["seconds"], run["moves"] / run["seconds"]
+    snapping = B.set_snap(session.page, explorer["uid"], False)
+    try:
+        B.settle(canvas)
+        box = canvas.bounding_box()
+        x0, y0 = box["x"] + handle["x"], box["y"] + handle["y"]
+        f0 = B.frames(canvas)
+        run = canvas.evaluate(f"(c) => ({B.SYNTHETIC_DRAG})([c, {x0}, {y0}, {dx}, {dy}, {seconds * 1000}])")
+        rates = (B.frames(canvas) - f0) / run["seconds"], run["moves"] / run["seconds"]
+    finally:
+        B.set_snap(session.page, explorer["uid"], snapping)
+    return rates
 
 
 def _check_drag_moved(session, explorer, handle):

@@ -321,6 +321,27 @@ def test_drag_with_snap_keeps_points_exact_and_without_gives_floats():
     assert re.search(r"C\(t\) = <span class='explorer-point'>\(\d+\.\d+", e.readout.value)
 
 
+def test_a_move_that_stays_on_the_snapped_point_draws_nothing(monkeypatch):
+    e = W.casteljau_explorer()
+    assert e.snap
+    e.canvas.draw()
+    pushed = []
+    monkeypatch.setattr(e, "_push_frame", lambda: pushed.append(e.points.copy()))
+    monkeypatch.setattr(W, "MIN_FRAME_S", 0.0)
+    x, y = e.ax.transData.transform(np.asarray(e.points, dtype=float)[1])
+    step = e.ax.transData.transform((float(e._snap), 0))[0] - e.ax.transData.transform((0, 0))[0]
+    assert step > 8, "the grid step should be several pixels wide"
+    _mouse(e, "button_press_event", x, y)
+    readout = e.readout.value
+    for k in range(1, 4):  # within a third of a grid step: the point stays where it is
+        _mouse(e, "motion_notify_event", x + k * step / 10, y)
+    assert pushed == [] and e.readout.value == readout
+    _mouse(e, "motion_notify_event", x + step, y)  # one grid step: the point moves, one frame
+    assert len(pushed) == 1 and pushed[0][1][0] == e.points[1][0] != W.casteljau_explorer().points[1][0]
+    _mouse(e, "button_release_event", x + step, y)
+    assert e._drag is None
+
+
 def test_press_away_from_points_does_not_drag():
     e = W.casteljau_explorer()
     e.canvas.draw()
