@@ -2051,9 +2051,9 @@ class BasisExplorer(Explorer):
         from matplotlib.collections import LineCollection
         from matplotlib.patches import Rectangle
 
-        # Only the knot axis has labels (the knot values), drawn as plain text at the ticks: text is
-        # the costliest thing to draw, and matplotlib's tick machinery (locator, formatter, label
-        # boxes of every axes sharing x) tripled the time of a frame.
+        # Only the knot axis has labels (the knot values), drawn by _label_knots with their own ticks:
+        # matplotlib's tick machinery (locator, formatter, label boxes of every axes sharing x)
+        # tripled the time of a frame.
         self.fig.subplots_adjust(0.02, 0.08, 0.98, 0.99, hspace=0.02)
         gs = self.fig.add_gridspec(2, 1, height_ratios=(4, 1))
         ax = self.ax = self.fig.add_subplot(gs[0])
