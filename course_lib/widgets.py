@@ -1255,10 +1255,13 @@ class SubdivisionExplorer(_PointsMixin, Explorer):
         self._polygon_artist(ax)
         A["left"] = ax.add_collection(LineCollection([], color=pal["orange"], lw=1.6, zorder=6))
         A["right"] = ax.add_collection(LineCollection([], color=pal["sky"], lw=1.6, zorder=6))
-        A["left_points"] = ax.scatter(np.zeros(0), np.zeros(0), s=22, color=pal["orange"], edgecolors="black",
-                                      linewidths=0.5, zorder=7)
-        A["right_points"] = ax.scatter(np.zeros(0), np.zeros(0), s=22, marker="s", color=pal["sky"],
-                                       edgecolors="black", linewidths=0.5, zorder=7)
+        # points of one colour as a line's markers, not a scatter: before it draws, a scatter of
+        # one marker measures the marker's outline (Path.get_extents through every Bezier segment of
+        # a circle), 1.7 ms a frame; a line stamps its marker without that
+        A["left_points"], = ax.plot([], [], ls="", marker="o", ms=np.sqrt(22), mfc=pal["orange"], mec="black",
+                                    mew=0.5, zorder=7)
+        A["right_points"], = ax.plot([], [], ls="", marker="s", ms=np.sqrt(22), mfc=pal["sky"], mec="black",
+                                     mew=0.5, zorder=7)
         A["split"], = ax.plot([], [], **_plotting.style("point"))
         self._set_legend([("curve", pal["blue"], False), ("control polygon (drag)", pal["grey"], True),
                           ("left part [0, τ]", pal["orange"], False), ("right part [τ, 1]", pal["sky"], False)])
@@ -1287,7 +1290,8 @@ class SubdivisionExplorer(_PointsMixin, Explorer):
         for side in ("left", "right"):
             pieces = d[f"{side}_pieces"]
             A[side].set_segments(pieces)
-            A[f"{side}_points"].set_offsets(np.vstack(pieces))
+            ends = np.vstack(pieces)
+            A[f"{side}_points"].set_data(ends[:, 0], ends[:, 1])
         split = to_float(d["right"][0])
         A["split"].set_data([split[0]], [split[1]])
         exact = is_exact_array(d["left"])
@@ -1594,6 +1598,7 @@ class DerivativeExplorer(_PointsMixin, Explorer):
 
     def _build(self):
         from matplotlib.collections import LineCollection
+        from matplotlib.patches import FancyArrowPatch
 
         self.fig.subplots_adjust(0.01, 0.01, 0.99, 0.93, wspace=0.04)
         ax, hx = self.ax, self.hax = self.fig.subplots(1, 2)
@@ -1606,14 +1611,15 @@ class DerivativeExplorer(_PointsMixin, Explorer):
         A["curve"], = ax.plot([], [], **_plotting.style("curve"))
         self._polygon_artist(ax)
         A["point"], = ax.plot([], [], **_plotting.style("point"))
-        A["tangent"] = ax.annotate("", xy=(0, 0), xytext=(0, 0),
-                                   arrowprops=dict(arrowstyle="-|>", color=pal["vermillion"], lw=2, shrinkA=0, shrinkB=0))
+        # arrows as bare arrow patches: an annotation's arrow is also clipped against the box of
+        # its (empty) text at every draw, twice the cost
+        arrow = dict(arrowstyle="-|>", mutation_scale=10, color=pal["vermillion"], lw=2, shrinkA=0, shrinkB=0, zorder=7)
+        A["tangent"] = ax.add_patch(FancyArrowPatch((0, 0), (0, 0), **arrow))
         A["hodograph"], = hx.plot([], [], **_plotting.style("curve"))
         A["hodograph_polygon"], = hx.plot([], [], **_plotting.style("polygon"))
         A["origin"], = hx.plot([0], [0], marker="+", ms=14, color="black", ls="")
         A["hodograph_point"], = hx.plot([], [], **_plotting.style("point"))
-        A["velocity"] = hx.annotate("", xy=(0, 0), xytext=(0, 0),
-                                    arrowprops=dict(arrowstyle="-|>", color=pal["vermillion"], lw=2, shrinkA=0, shrinkB=0))
+        A["velocity"] = hx.add_patch(FancyArrowPatch((0, 0), (0, 0), **arrow))
         self._set_legend([("curve / hodograph", pal["blue"], False), ("control polygons (drag left)", pal["grey"], True),
                           ("tangent C'(t)/n and C'(t)", pal["vermillion"], False),
                           ("curvature comb", pal["purple"], False)])
@@ -1665,11 +1671,9 @@ class DerivativeExplorer(_PointsMixin, Explorer):
         pt, v = to_float(np.asarray(d["point"])), to_float(np.asarray(d["velocity"]))
         n = max(d["degree"], 1)
         A["point"].set_data([pt[0]], [pt[1]])
-        A["tangent"].xy = (pt[0] + v[0] / n, pt[1] + v[1] / n)
-        A["tangent"].set_position((pt[0], pt[1]))
+        A["tangent"].set_positions((pt[0], pt[1]), (pt[0] + v[0] / n, pt[1] + v[1] / n))
         A["hodograph_point"].set_data([v[0]], [v[1]])
-        A["velocity"].xy = (v[0], v[1])
-        A["velocity"].set_position((0.0, 0.0))
+        A["velocity"].set_positions((0.0, 0.0), (v[0], v[1]))
         exact = _is_exact_value(d["point"]) and _is_exact_value(d["velocity"])
         k = d["curvature"]
         if k is None:
@@ -1972,6 +1976,53 @@ def weights_explorer(points=None, weights=None):
 # ----------------------------------------------------------------------------------------------
 
 
+SUPPORT_ALPHA = _plotting.style("support")["alpha"]  # the support band: the palette's yellow at this opacity
+DOMAIN_ALPHA = 0.08  # the domain band: sky blue at this opacity
+
+
+def _shading_bands(support, domain):
+    """The bands of the basis explorer's shading: the support ``(a, b)`` of the selected function
+    and the domain ``(c, d)`` (or None) cut where they overlap, as ``(x0, x1, what)`` sorted by
+    ``x0``, ``what`` in {"support", "domain", "both"}; empty bands are left out.
+
+    >>> _shading_bands((2, 7), (4, 9))
+    [(2, 4, 'support'), (4, 7, 'both'), (7, 9, 'domain')]
+    >>> _shading_bands((1, 2), None)
+    [(1, 2, 'support')]
+    """
+    (a, b) = support
+    if not a <= b:
+        raise ValueError(f"A band must satisfy x0 <= x1; got the support ({a}, {b}).")
+    if domain is None:
+        return [(a, b, "support")] if a < b else []
+    c, e = domain
+    if not c <= e:
+        raise ValueError(f"A band must satisfy x0 <= x1; got the domain ({c}, {e}).")
+    cuts = sorted({a, b, c, e})
+    out = []
+    for x0, x1 in zip(cuts, cuts[1:]):
+        mid = (x0 + x1) / 2
+        inside = (a <= mid <= b, c <= mid <= e)
+        what = {(True, True): "both", (True, False): "support", (False, True): "domain"}.get(inside)
+        if what is not None:
+            out.append((x0, x1, what))
+    return out
+
+
+def _shading_colours(background):
+    """Opaque RGB colours of the three kinds of band: what the support (yellow, ``SUPPORT_ALPHA``)
+    and the domain (sky, ``DOMAIN_ALPHA``) give composited over ``background`` with the "over"
+    operator, c = alpha * colour + (1 - alpha) * under, the domain above the support where both are."""
+    from matplotlib.colors import to_rgb
+
+    pal = _plotting.PALETTE
+    under = np.array(to_rgb(background))
+    sky, yellow = np.array(to_rgb(pal["sky"])), np.array(to_rgb(pal["yellow"]))
+    support = SUPPORT_ALPHA * yellow + (1 - SUPPORT_ALPHA) * under
+    return {"domain": tuple(DOMAIN_ALPHA * sky + (1 - DOMAIN_ALPHA) * under), "support": tuple(support),
+            "both": tuple(DOMAIN_ALPHA * sky + (1 - DOMAIN_ALPHA) * support)}
+
+
 class BasisExplorer(Explorer):
     """B-spline basis functions of an editable knot vector (see :func:`basis_explorer`)."""
 
@@ -2048,8 +2099,7 @@ class BasisExplorer(Explorer):
         return {"values_at_t": d["at_t"], "domain": d["domain"]}
 
     def _build(self):
-        from matplotlib.collections import LineCollection
-        from matplotlib.patches import Rectangle
+        from matplotlib.collections import LineCollection, PolyCollection
 
         # Only the knot axis has labels (the knot values), drawn by _label_knots with their own ticks:
         # matplotlib's tick machinery (locator, formatter, label boxes of every axes sharing x)
@@ -2069,14 +2119,17 @@ class BasisExplorer(Explorer):
         A, pal = self.artists, _plotting.PALETTE
         A["zero"] = ax.axhline(0, **_plotting.style("grid"))
         A["one"] = ax.axhline(1, **_plotting.style("grid"))
-        A["support"] = ax.add_patch(Rectangle((0, 0), 0, 1, transform=ax.get_xaxis_transform(), **_plotting.style("support")))
-        A["domain"] = ax.add_patch(Rectangle((0, 0), 0, 1, transform=ax.get_xaxis_transform(), facecolor=pal["sky"],
-                                             alpha=0.08, lw=0, zorder=0))
+        # The support of the selected function and the domain, as opaque bands under everything
+        # (see _shading_bands): translucent rectangles over the whole height cost 1.2 ms each a frame.
+        A["shading"] = ax.add_collection(PolyCollection([], linewidths=0, zorder=-1,
+                                                        transform=ax.get_xaxis_transform()))
+        self.shading = []  # (x0, x1, what) of each band drawn, what in {"support", "domain", "both"}
         A["basis"] = ax.add_collection(LineCollection([], lw=1.6, zorder=3))
         A["selected"], = ax.plot([], [], color=pal["vermillion"], lw=3.2, zorder=4)
         A["sum"], = ax.plot([], [], **_plotting.style("sum"))
         A["cursor"] = ax.axvline(0, color=pal["grey"], lw=1, ls=":")
-        A["cursor_points"] = ax.scatter(np.zeros(0), np.zeros(0), s=26, zorder=6, color=pal["black"])
+        A["cursor_points"], = ax.plot([], [], ls="", marker="o", ms=np.sqrt(26), mew=0, color=pal["black"],
+                                      zorder=6)  # a line's markers: see SubdivisionExplorer._build
         A["knot_ticks"] = kx.add_collection(LineCollection([], colors=pal["black"], lw=0.8,
                                                            transform=kx.get_xaxis_transform()))
         # the labels as glyph outlines, one collection for all: a text artist is rasterized by
@@ -2210,23 +2263,20 @@ class BasisExplorer(Explorer):
             A["sum"].set_data(ts, N.sum(axis=1))
             marks = d["marks"]
             A["knots"].set_data(marks[:, 0], marks[:, 1])
-            if d["domain"] is not None:
-                a, b = (float(v) for v in d["domain"])
-                A["domain"].set_x(a)
-                A["domain"].set_width(b - a)
-                A["domain"].set_visible(True)
-            else:
-                A["domain"].set_visible(False)
         A["selected"].set_data(ts, N[:, i])
-        A["support"].set_x(Uf[i])
-        A["support"].set_width(Uf[i + dgr + 1] - Uf[i])
+        domain = None if d["domain"] is None else tuple(float(v) for v in d["domain"])
+        self.shading = _shading_bands((float(Uf[i]), float(Uf[i + dgr + 1])), domain)
+        # what shows under the bands: the axes' own background, or the figure's where it is hidden
+        colours = _shading_colours(self.ax.get_facecolor() if self.ax.axison else self.fig.get_facecolor())
+        A["shading"].set_verts([[(x0, 0), (x1, 0), (x1, 1), (x0, 1)] for x0, x1, _w in self.shading])
+        A["shading"].set_facecolors([colours[w] for _x0, _x1, w in self.shading])
         j = s["knot"]
         A["knot_selected"].set_data([d["marks"][j, 0]], [d["marks"][j, 1]])
         t = float(s["t"])
         A["cursor"].set_xdata([t, t])
         vals = to_float(d["at_t"])
         nz = np.nonzero(vals)[0]
-        A["cursor_points"].set_offsets(np.column_stack([np.full(len(nz), t), vals[nz]]) if len(nz) else np.zeros((0, 2)))
+        A["cursor_points"].set_data(np.full(len(nz), t), vals[nz])
         exact = is_exact_array(d["at_t"])
         rows = [[f"N<sub>{k},{dgr}</sub>(t)", _esc(_text(v, exact))] for k, v in enumerate(d["at_t"]) if v != 0]
         total = sum(d["at_t"]) if len(d["at_t"]) else 0

@@ -520,22 +520,32 @@ def distinct_colours(img) -> int:
 
 
 SYNTHETIC_DRAG = """
-async ([canvas, x0, y0, dx, dy, ms]) => {
+async ([canvas, x0, y0, dx, dy, ms, sweeps]) => {
   // Mouse events as a real mouse sends them, one per display frame (requestAnimationFrame), on the
-  // canvas that ipympl listens to; positions are page (client) coordinates.
+  // canvas that ipympl listens to; positions are page (client) coordinates. The pointer goes from
+  // (x0, y0) to (x0 + dx, y0 + dy) and back, ``sweeps`` times one way (odd: it ends at the far end),
+  // at a steady speed. ipympl reads whole pixels, so a pointer that moves less than a pixel between
+  // two of the moves it passes on (one per 33 ms) shows the kernel the same position twice.
   const top = canvas.parentElement.querySelectorAll('canvas');
   const target = top[top.length - 1];
   const fire = (type, x, y, buttons) => target.dispatchEvent(new MouseEvent(type, {
     bubbles: true, cancelable: true, view: window, clientX: x, clientY: y, button: 0, buttons: buttons}));
+  const along = (f) => {  // f in [0, 1] of the whole drag -> fraction of the segment
+    const s = Math.min(f, 1) * sweeps, k = Math.min(Math.floor(s), sweeps - 1), r = s - k;
+    return k % 2 === 0 ? r : 1 - r;
+  };
   fire('mouseenter', x0, y0, 0);
   fire('mousemove', x0, y0, 0);
   fire('mousedown', x0, y0, 1);
   const start = performance.now();
-  let moves = 0;
+  let moves = 0, changes = 0, last = '';
   await new Promise((done) => {
     const step = (now) => {
-      const f = Math.min((now - start) / ms, 1);
-      fire('mousemove', x0 + dx * f, y0 + dy * f, 1);
+      const f = Math.min((now - start) / ms, 1), a = along(f);
+      const x = x0 + dx * a, y = y0 + dy * a;
+      fire('mousemove', x, y, 1);
+      const key = Math.floor(x) + ',' + Math.floor(y);
+      if (key !== last) { changes += 1; last = key; }
       moves += 1;
       if (f < 1) { requestAnimationFrame(step); } else { done(); }
     };
@@ -543,7 +553,7 @@ async ([canvas, x0, y0, dx, dy, ms]) => {
   });
   const seconds = (performance.now() - start) / 1000;
   fire('mouseup', x0 + dx, y0 + dy, 0);
-  return {moves: moves, seconds: seconds};
+  return {moves: moves, seconds: seconds, changes: changes};
 }
 """
 

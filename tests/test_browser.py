@@ -14,9 +14,12 @@ a temporary copy of the notebooks), opens ``tests/data/explorers_demo.ipynb`` an
 It also checks that JupyterLab runs with the course's configuration (``tools/configure_lab.py``: the
 busy favicon, which changes twice for every message the kernel handles, is off).
 
-While playing and while dragging (with snapping off, so that every mouse move changes the figure) it
-counts the images ipympl draws on the canvas and prints frames per second (a measurement, asserted only
-to be > 0), for the nine explorers of the demo page and for every
+While playing and while dragging it counts the images ipympl draws on the canvas and prints frames per
+second (a measurement, asserted only to be > 0). The drag is the page's own: one mouse event per display
+frame, the pointer going back and forth along a segment of about 30 px at some 120 px/s, with snapping
+off, so that every move ipympl passes on (one per 33 ms) puts the point somewhere new. A slower pointer
+would measure the pointer: ipympl reads whole pixels, and a point that moves less than a pixel between
+two moves is not redrawn. The rates are printed for the nine explorers of the demo page and for every
 explorer of every chapter notebook (fewer explorers per page, as a student meets them); the figures also
 go to ``artifacts/browser/frame_rates.json``. Screenshots go to ``artifacts/browser/``.
 
@@ -111,14 +114,15 @@ def frame_report(request):
     lines += [f"JupyterLab {key}: {value}" for key, value in LAB_CONFIG.items()]
     if FRAME_RATES:
         lines.append("the demo notebook, all nine explorers in one page:")
-        lines.append(f"  {'explorer':31s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s}")
+        lines.append(f"  {'explorer':31s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s} {'new pixels/s':>13s}")
         lines += _rate_rows([(kind, kind, FRAME_RATES[kind]) for kind in KINDS if kind in FRAME_RATES])
     if CHAPTER_RATES:
         lines.append("the chapter notebooks, where the course embeds them:")
-        lines.append(f"  {'chapter, explorer':31s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s}")
+        lines.append(f"  {'chapter, explorer':31s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s} {'new pixels/s':>13s}")
         lines += _rate_rows([(f"{r['chapter'][:17]}, {r['kind']}", r["kind"], r) for r in CHAPTER_RATES])
     lines.append("  (elevation: Play shows one more elevation every 0.5 s by design; drag: snapping off, the page")
-    lines.append("   moves the mouse once per display frame, ipympl passes at most one move per 33 ms to the kernel)")
+    lines.append(f"   moves the mouse once per display frame, back and forth {DRAG_SWEEPS} times over 2 s; ipympl passes")
+    lines.append("   at most one move per 33 ms to the kernel; 'new pixels/s': how often the pointer reached a new pixel)")
     reporter = request.config.pluginmanager.get_plugin("terminalreporter")
     capture = request.config.pluginmanager.get_plugin("capturemanager")
     with capture.global_and_fixture_disabled():
@@ -132,7 +136,8 @@ def frame_report(request):
 def _rate_rows(rows):
     """Table rows from (label, kind, rates); the median of Play leaves out the elevation explorer,
     whose Play adds one elevation every 0.5 s on purpose."""
-    out = [f"  {label:31s} {r['play']:8.1f} {r['drag']:8.1f} {r['moves']:14.1f}" for label, _kind, r in rows]
+    out = [f"  {label:31s} {r['play']:8.1f} {r['drag']:8.1f} {r['moves']:14.1f} {r['pixels']:13.1f}"
+           for label, _kind, r in rows]
     plays = [r["play"] for _label, kind, r in rows if kind != "elevation"]
     drags = [r["drag"] for _label, _kind, r in rows]
     if plays and drags:
@@ -330,11 +335,21 @@ def _drag(session, explorer, steps=60):
     return {**h, "dx": dx, "dy": dy}
 
 
-def _drag_rate(session, explorer, handle, dx, dy, seconds=2.0):
+# how many times the measured drag crosses its segment (about 30 px) in 2 s: 9 gives some 120 px/s,
+# a slow hand; once (15 px/s) the pointer reaches a new pixel only 13-20 times a second, which is then
+# all that a drag can show, whatever the explorer's speed
+DRAG_SWEEPS = int(os.environ.get("DRAG_SWEEPS", "9"))
+
+
+def _drag_rate(session, explorer, handle, dx, dy, seconds=2.0, sweeps=None):
     """Frames per second while the page itself drags ``handle`` with one mouse event per display
     frame (Playwright's own mouse waits for each event to be handled, so it cannot say how fast the
-    explorer follows a real mouse). Snapping is off meanwhile, so that every move changes the figure:
-    while snapping, the moves within one grid step leave the point where it is and draw nothing."""
+    explorer follows a real mouse), the pointer going back and forth ``sweeps`` times between the
+    handle and ``(dx, dy)`` away from it (ending there). Snapping is off meanwhile, so that every
+    move to a new pixel changes the figure: while snapping, the moves within one grid step leave the
+    point where it is and draw nothing.
+
+    Returns frames, mouse moves and moves to a new pixel, each per second."""
     canvas = session.canvas(explorer)
     snapping = B.set_snap(session.page, explorer["uid"], False)
     try:
@@ -342,8 +357,9 @@ def _drag_rate(session, explorer, handle, dx, dy, seconds=2.0):
         box = canvas.bounding_box()
         x0, y0 = box["x"] + handle["x"], box["y"] + handle["y"]
         f0 = B.frames(canvas)
-        run = canvas.evaluate(f"(c) => ({B.SYNTHETIC_DRAG})([c, {x0}, {y0}, {dx}, {dy}, {seconds * 1000}])")
-        rates = (B.frames(canvas) - f0) / run["seconds"], run["moves"] / run["seconds"]
+        sweeps = DRAG_SWEEPS if sweeps is None else sweeps
+        run = canvas.evaluate(f"(c) => ({B.SYNTHETIC_DRAG})([c, {x0}, {y0}, {dx}, {dy}, {seconds * 1000}, {sweeps}])")
+        rates = tuple(v / run["seconds"] for v in (B.frames(canvas) - f0, run["moves"], run["changes"]))
     finally:
         B.set_snap(session.page, explorer["uid"], snapping)
     return rates
@@ -443,10 +459,11 @@ def test_explorer_reacts_to_slider_play_and_drag(demo, kind):
     explorer = [e for e in demo.describe() if e["uid"] == explorer["uid"]][0]
     moved = [h for h in explorer["handles"] if (h["name"], h["index"]) == (handle["name"], handle["index"])][0]
     B.settle(canvas)
-    fps_drag, moves = _drag_rate(demo, explorer, moved, -handle["dx"], -handle["dy"])
+    fps_drag, moves, pixels = _drag_rate(demo, explorer, moved, -handle["dx"], -handle["dy"])
     _wait_change(demo, explorer, text3, img3, "the page's own drag")
 
-    FRAME_RATES[kind] = {"play": round(fps_play, 2), "drag": round(fps_drag, 2), "moves": round(moves, 2)}
+    FRAME_RATES[kind] = {"play": round(fps_play, 2), "drag": round(fps_drag, 2), "moves": round(moves, 2),
+                         "pixels": round(pixels, 2)}
     assert fps_play > 0, f"{kind}: no frame drawn while playing"
     assert fps_drag > 0, f"{kind}: no frame drawn while dragging"
 
@@ -477,10 +494,10 @@ def test_chapter_notebook_explorers(page, lab, chapter):
         fps_play = _play(session, explorer)
         B.settle(canvas)
         handle, dx, dy = _handle_to_drag(session, explorer)
-        fps_drag, moves = _drag_rate(session, explorer, handle, dx, dy)
+        fps_drag, moves, pixels = _drag_rate(session, explorer, handle, dx, dy)
         B.settle(canvas)
         CHAPTER_RATES.append({"chapter": chapter.stem, "kind": explorer["kind"], "play": round(fps_play, 2),
-                              "drag": round(fps_drag, 2), "moves": round(moves, 2)})
+                              "drag": round(fps_drag, 2), "moves": round(moves, 2), "pixels": round(pixels, 2)})
         assert fps_play > 0 and fps_drag > 0, f"{chapter.stem}, {explorer['kind']}: no frame drawn"
 
 

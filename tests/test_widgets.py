@@ -58,6 +58,13 @@ def _walk(widget):
 
 
 def _artist_data(a):
+    from matplotlib.collections import PolyCollection
+    from matplotlib.patches import FancyArrowPatch
+
+    if isinstance(a, PolyCollection):  # its bands are in its paths, its offsets stay 0
+        return [np.asarray(p.vertices).copy() for p in a.get_paths()]
+    if isinstance(a, FancyArrowPatch):  # its two ends in data coordinates (its path has the head's size in pixels)
+        return np.asarray(a._posA_posB, dtype=float).copy()
     for getter in ("get_xydata", "get_offsets", "get_segments", "get_xy", "get_x"):
         if hasattr(a, getter):
             value = getattr(a, getter)()
@@ -476,6 +483,19 @@ def test_derivative_polynomial_and_rational():
     assert np.allclose(e.artists["hodograph_polygon"].get_xydata(), H)
     assert np.allclose(e.artists["hodograph_point"].get_xydata()[0], [float(v) for v in e.state()["velocity"]])
     assert e.state()["curvature"] == pytest.approx(float(bezier.curvature(e.points, t)))
+    # the arrows: C'(t)/n from the curve's point, C'(t) from the hodograph's origin (vermillion pixels
+    # along each shaft, the last tenth being the head)
+    e.canvas.draw()
+    img = np.asarray(e.canvas.get_renderer().buffer_rgba())[..., :3].astype(int)
+    red = np.array([int(plotting.PALETTE["vermillion"][k:k + 2], 16) for k in (1, 3, 5)])
+    pt = np.array([float(c) for c in e.state()["point"]])
+    v = np.array([float(c) for c in e.state()["velocity"]])
+    for ax, start, vec in ((e.ax, pt, v / 3), (e.hax, np.zeros(2), v)):
+        for f in (0.3, 0.6, 0.9):
+            x, y = ax.transData.transform(start + f * vec)
+            r, c = img.shape[0] - int(round(y)), int(round(x))
+            near = np.abs(img[r - 1:r + 2, c - 1:c + 2] - red).max(axis=2).min()  # a 2-px shaft, antialiased
+            assert near <= 30, f"no arrow at {f} of {start} + {vec}: {img[r, c]}"
     base = e._derived["comb_base"]
     e.update(comb_scale=2.5)
     want = plotting.curvature_comb(e.points, e._derived["comb_ts"], base * 2.5)
@@ -542,8 +562,10 @@ def test_basis_values_support_and_knot_editing():
     assert list(e.state()["values_at_t"]) == list(bspline.basis_all(2, e.knots, 6))
     assert "17/24" in e.readout.value  # N_{2,2}(6), Bensid exemple 4.1
     e.controls["selected"].value = 1
-    rect = e.artists["support"]
-    assert (rect.get_x(), rect.get_x() + rect.get_width()) == (2.0, 7.0)
+    # support [t_1, t_4) = [2, 7) of N_{1,2}, domain [t_2, t_4] = [4, 7]
+    assert e.shading == [(2.0, 4.0, "support"), (4.0, 7.0, "both")]
+    spans = [(p.vertices[:, 0].min(), p.vertices[:, 0].max()) for p in e.artists["shading"].get_paths()]
+    assert spans == [(2.0, 4.0), (4.0, 7.0)]
     e.controls["knot"].value = 3
     e.duplicate_knot()
     assert list(e.knots) == [1, 2, 4, 5, 5, 7, 9, 11]
@@ -561,6 +583,56 @@ def test_basis_values_support_and_knot_editing():
     assert [float(x) for x, _y in drawn.get_offsets()] == [x for x, _ in labels]
     e.update(knots=[0, 0, 0, 1, 1, 1])
     assert [text for _x, text in e.knot_labels] == ["0", "1"] and len(drawn.get_paths()) == 2
+
+
+@pytest.mark.parametrize("support, domain, bands", [
+    ((2, 7), (4, 9), [(2, 4, "support"), (4, 7, "both"), (7, 9, "domain")]),
+    ((4, 5), (2, 9), [(2, 4, "domain"), (4, 5, "both"), (5, 9, "domain")]),
+    ((0, 1), (2, 3), [(0, 1, "support"), (2, 3, "domain")]),
+    ((1, 1), (0, 2), [(0, 1, "domain"), (1, 2, "domain")]),
+    ((1, 3), None, [(1, 3, "support")]),
+    ((1, 1), None, []),
+])
+def test_shading_bands_cut_support_and_domain(support, domain, bands):
+    assert W._shading_bands(support, domain) == bands
+
+
+@pytest.mark.parametrize("support, domain, what", [((3, 2), (0, 1), "support"), ((0, 1), (5, 4), "domain")])
+def test_shading_bands_reject_reversed_intervals(support, domain, what):
+    with pytest.raises(ValueError, match=f"x0 <= x1; got the {what}"):
+        W._shading_bands(support, domain)
+
+
+def test_basis_shading_looks_like_translucent_bands():
+    """The opaque bands have the colours that the translucent yellow and sky rectangles, drawn by
+    matplotlib over the axes' background, give (an independent rendering, compared pixel by pixel)."""
+    from matplotlib.figure import Figure
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    e = W.basis_explorer()
+    e.controls["selected"].value = 1  # support [2, 7), domain [4, 7]: a band of each of two kinds
+    e.update(t=Q(10))  # the cursor's dotted line away from the pixels read
+    e.canvas.draw()
+    img = np.asarray(e.canvas.get_renderer().buffer_rgba())[..., :3].astype(int)
+    fig = Figure(figsize=(1, 1), dpi=40)
+    ax = fig.add_axes((0, 0, 1, 1))
+    ax.set_facecolor(e.fig.get_facecolor())  # the explorer's axes have no background of their own
+    assert not e.ax.axison
+    ax.set_xlim(0, 3)
+    pal = plotting.PALETTE
+    ax.axvspan(0.5, 2.5, facecolor=pal["yellow"], alpha=W.SUPPORT_ALPHA, lw=0)
+    ax.axvspan(1.5, 3, facecolor=pal["sky"], alpha=W.DOMAIN_ALPHA, lw=0)
+    ref_canvas = FigureCanvasAgg(fig)
+    ref_canvas.draw()
+    ref = np.asarray(ref_canvas.buffer_rgba())[..., :3].astype(int)
+    expected = {"support": ref[20, 13], "both": ref[20, 27]}  # x = 0.98 (yellow alone) and 2.0 (both)
+    height = img.shape[0]
+    for x, what in ((3.0, "support"), (6.5, "both")):
+        px, py = e.ax.transData.transform((x, 0.95))
+        got = img[height - int(py), int(px)]
+        assert np.abs(got - expected[what]).max() <= 2, f"{what} band at x = {x}: {got} against {expected[what]}"
+    blank = e.ax.transData.transform((9.5, 0.95))
+    assert np.abs(img[height - int(blank[1]), int(blank[0])] - 255).max() <= 2, "outside both bands: background"
 
 
 def test_basis_knot_labels_are_drawn_under_their_ticks():

@@ -11,7 +11,7 @@ configuration is not touched), with JupyterLab's own command ``jupyter labextens
   busy and again when it turns idle. The kernel does that for every message it handles, and an
   explorer being dragged sends one per mouse move (ipympl passes one every 33 ms), so the page
   changes its icon about sixty times a second; on a two-core machine that cost a dragged explorer
-  about a tenth of its frames (README, "The course's JupyterLab configuration"). The kernel's state
+  about a quarter of its frames (README, "The course's JupyterLab configuration"). The kernel's state
   stays visible in the notebook's toolbar and in the status bar.
 
 Undo with ``jupyter labextension enable @jupyterlab/application-extension:faviconbusy``, or in
