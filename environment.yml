@@ -14,6 +14,7 @@ dependencies:
   - ipympl>=0.9.3
   - jupyterlab>=4.0
   - pyyaml>=6.0
+  - python-isal>=1.6  # pip's name: isal
   # tests, grading and benchmarks (pyproject: optional-dependencies.test)
   - pytest>=7.4
   - hypothesis>=6.80

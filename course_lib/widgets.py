@@ -280,7 +280,7 @@ def _canvas_class():
         when nothing is transparent, a "diff" image in which unchanged pixels are 0. Pillow's PNG
         encoder chooses a row filter by trying all five, which for a 560 x 380 frame costs more than
         drawing the figure (7 ms against 4.5, at zlib level 1); unfiltered rows compress as well on
-        these flat images, in about 2 ms.
+        these flat images, in about 2 ms with zlib and 0.4 ms with ISA-L (see :func:`_deflate`).
         Falls back to the inherited method if the canvas lacks the expected attributes. While the
         footer is hidden, the toolbar's messages (the pointer's coordinates after each mouse move)
         are not sent.
@@ -315,18 +315,36 @@ def _canvas_class():
     return ExplorerCanvas
 
 
+def _deflate():
+    """The function that compresses a frame's rows into a zlib stream (RFC 1950): ISA-L's
+    (package ``isal``, a course dependency) when it imports, else the standard library's. At level 1
+    ISA-L takes about a sixth of zlib's time on an explorer's frame (0.5 against 3.2 ms for
+    760 x 360 pixels) for a stream a tenth smaller; any zlib decoder reads either."""
+    global _DEFLATE
+    if _DEFLATE is None:
+        try:
+            from isal.isal_zlib import compress
+        except ImportError:  # pragma: no cover - isal is a dependency; a platform without it still works
+            from zlib import compress
+        _DEFLATE = compress
+    return _DEFLATE
+
+
+_DEFLATE = None
+
+
 def _png(pixels, level=1):
-    """PNG bytes of an 8-bit RGB or RGBA image, every row unfiltered, zlib at ``level``.
+    """PNG bytes of an 8-bit RGB or RGBA image, every row unfiltered, deflated at ``level``.
 
     PNG layout (ISO/IEC 15948): the signature, an IHDR chunk (width, height, bit depth 8, colour
     type 2 for RGB or 6 for RGBA, no interlace), one IDAT chunk holding the zlib stream of the
     rows, each preceded by its filter type 0, and IEND; each chunk is its length, type, data and
-    the CRC-32 of type and data.
+    the CRC-32 of type and data. The stream comes from :func:`_deflate`.
 
     Parameters
     ----------
     pixels : ndarray of uint8, shape (height, width, 3) or (height, width, 4)
-    level : int, zlib compression level 0..9
+    level : int, compression level 0..3 (the levels that both ISA-L and zlib have)
 
     >>> data = _png(np.zeros((1, 2, 3), dtype=np.uint8))
     >>> data[:8], data[12:16], data[-8:-4]
@@ -339,6 +357,8 @@ def _png(pixels, level=1):
     if pixels.dtype != np.uint8 or pixels.ndim != 3 or pixels.shape[2] not in (3, 4) or 0 in pixels.shape[:2]:
         raise ValueError("A PNG frame must be a non-empty uint8 array of shape (height, width, 3 or 4); "
                          f"got dtype {pixels.dtype} and shape {pixels.shape}.")
+    if isinstance(level, bool) or not isinstance(level, (int, np.integer)) or not 0 <= level <= 3:
+        raise ValueError(f"The compression level must be an integer from 0 to 3; got {level!r}.")
     height, width, channels = pixels.shape
     rows = np.zeros((height, 1 + width * channels), dtype=np.uint8)
     rows[:, 1:] = pixels.reshape(height, width * channels)
@@ -347,7 +367,7 @@ def _png(pixels, level=1):
         return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
 
     header = struct.pack(">IIBBBBB", width, height, 8, 2 if channels == 3 else 6, 0, 0, 0)
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(rows, level))
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", _deflate()(rows, int(level)))
             + chunk(b"IEND", b""))
 
 

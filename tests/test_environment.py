@@ -33,6 +33,10 @@ def _pyproject():
     return dict(_parse(r) for r in reqs), data["project"]["requires-python"]
 
 
+# conda-forge packages whose name differs from the one on PyPI
+CONDA_TO_PIP = {"python-isal": "isal"}
+
+
 def _environment():
     env = yaml.safe_load((ROOT / "environment.yml").read_text())
     assert "conda-forge" in env["channels"], "environment.yml must use conda-forge"
@@ -47,7 +51,7 @@ def _environment():
         if name == "python":
             python = bound
         elif name != "pip":
-            pkgs[name] = bound
+            pkgs[CONDA_TO_PIP.get(name, name)] = bound
     return pkgs, python
 
 
