@@ -25,7 +25,7 @@ test: $(STAMP)
 	$(PY) tools/ensure_system_packages.py
 	status=0; \
 	$(PY) -m pytest -p no:cacheprovider tests course_lib -q -ra || status=1; \
-	$(PY) -m pytest -p no:cacheprovider --nbval-lax --sanitize-with tools/nbval_sanitize.cfg solutions -q -ra || status=1; \
+	$(PY) -m pytest -p no:cacheprovider --nbval-lax --nbval-sanitize-with tools/nbval_sanitize.cfg solutions -q -ra || status=1; \
 	exit $$status
 
 quick: $(STAMP)

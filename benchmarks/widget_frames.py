@@ -18,6 +18,9 @@ A second table gives, for each of the nine explorers in its default state, the m
 dragged frame: a mouse press on a handle (the second control point, or an interior knot of the basis
 explorer) and ``--frames`` motion events sent through the canvas's event callbacks, each of which
 moves the handle, recomputes, draws and pushes the full image as during a drag in the browser.
+Snapping is off, as in the browser test's drag, so that every move is a new picture (while snapping,
+a move within one grid step leaves the handle where it is and draws nothing); a move that pushed no
+image stops the benchmark.
 
 The canvas is set up as with a connected JupyterLab (``syncing_data_url = False``: ipympl stops
 re-encoding a full data URL once a front end has said it is there). Target: median frame <= 20 ms.
@@ -133,7 +136,12 @@ def measure_drag(kind, frames):
 
     e = EXPLORERS[kind]()
     e.canvas.syncing_data_url = False
+    if "snap" in e.state():
+        e.update(snap=False)
     e.canvas.draw()
+    pushed = []
+    push = e._push_frame
+    e._push_frame = lambda: (pushed.append(1), push())
     _name, ax, pts, horizontal = e._handles()[0]
     pts = np.asarray(pts, dtype=float)
     index = len(pts) // 2 if kind == "basis" else (1 if len(pts) > 2 else 0)
@@ -149,10 +157,13 @@ def measure_drag(kind, frames):
     W.MIN_FRAME_S = 0.0
     try:
         for i in range(frames):
-            dx, dy = (i % 10) * 0.6, 0.0 if horizontal else -(i % 10) * 0.5
+            dx, dy = 2 * (i % 10), 0 if horizontal else -2 * (i % 10)  # whole pixels: matplotlib reads them so
+            before = len(pushed)
             t0 = time.perf_counter()
             mouse("motion_notify_event", x + dx, y + dy)
             times.append(time.perf_counter() - t0)
+            if len(pushed) == before:
+                raise RuntimeError(f"{kind}: motion event {i} drew no frame (the handle did not move)")
         mouse("button_release_event", x, y)
     finally:
         W.MIN_FRAME_S = min_frame
