@@ -5,11 +5,11 @@
 
 For each page (``demo`` is ``tests/data/explorers_demo.ipynb`` with all nine explorers, the others are
 chapter notebooks) and each explorer on it: Play for 3 s, then ``--reps`` drags of 2 s in which the page
-moves the mouse once per display frame, back and forth at some 120 px/s with snapping off, both as
+moves the mouse once per display frame, back and forth at 120-150 px/s with snapping off, both as
 ``tests/test_browser.py`` measures them (canvas images per second; ``DRAG_SWEEPS=1`` in the
 environment gives the slow one-way drag of 15 px/s, which measures how often the pointer reaches a
-new pixel rather than the explorer). The two configurations run one after the other on fresh JupyterLab servers; the table
-gives both and their medians. Needs Chromium (``tools/ensure_system_packages.py`` installs it).
+new pixel rather than the explorer). The two configurations run one after the other on fresh
+JupyterLab servers; the table gives both and their medians. Needs Chromium (``tools/ensure_system_packages.py`` installs it).
 """
 
 from __future__ import annotations

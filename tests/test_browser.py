@@ -16,10 +16,11 @@ busy favicon, which changes twice for every message the kernel handles, is off).
 
 While playing and while dragging it counts the images ipympl draws on the canvas and prints frames per
 second (a measurement, asserted only to be > 0). The drag is the page's own: one mouse event per display
-frame, the pointer going back and forth along a segment of about 30 px at some 120 px/s, with snapping
+frame, the pointer going back and forth along a segment of about 30 px at 120-150 px/s, with snapping
 off, so that every move ipympl passes on (one per 33 ms) puts the point somewhere new. A slower pointer
 would measure the pointer: ipympl reads whole pixels, and a point that moves less than a pixel between
-two moves is not redrawn. The rates are printed for the nine explorers of the demo page and for every
+two moves is not redrawn. Each explorer is dragged three times (there, back, there again); the tables
+give the median and the lowest. The rates are printed for the nine explorers of the demo page and for every
 explorer of every chapter notebook (fewer explorers per page, as a student meets them); the figures also
 go to ``artifacts/browser/frame_rates.json``. Screenshots go to ``artifacts/browser/``.
 
@@ -114,15 +115,16 @@ def frame_report(request):
     lines += [f"JupyterLab {key}: {value}" for key, value in LAB_CONFIG.items()]
     if FRAME_RATES:
         lines.append("the demo notebook, all nine explorers in one page:")
-        lines.append(f"  {'explorer':31s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s} {'new pixels/s':>13s}")
+        lines.append(f"  {'explorer':31s} {'play':>8s} {'drag':>8s} {'lowest':>8s} {'mouse moves/s':>14s} {'new pixels/s':>13s}")
         lines += _rate_rows([(kind, kind, FRAME_RATES[kind]) for kind in KINDS if kind in FRAME_RATES])
     if CHAPTER_RATES:
         lines.append("the chapter notebooks, where the course embeds them:")
-        lines.append(f"  {'chapter, explorer':31s} {'play':>8s} {'drag':>8s} {'mouse moves/s':>14s} {'new pixels/s':>13s}")
+        lines.append(f"  {'chapter, explorer':31s} {'play':>8s} {'drag':>8s} {'lowest':>8s} {'mouse moves/s':>14s} {'new pixels/s':>13s}")
         lines += _rate_rows([(f"{r['chapter'][:17]}, {r['kind']}", r["kind"], r) for r in CHAPTER_RATES])
     lines.append("  (elevation: Play shows one more elevation every 0.5 s by design; drag: snapping off, the page")
     lines.append(f"   moves the mouse once per display frame, back and forth {DRAG_SWEEPS} times over 2 s; ipympl passes")
-    lines.append("   at most one move per 33 ms to the kernel; 'new pixels/s': how often the pointer reached a new pixel)")
+    lines.append(f"   at most one move per 33 ms to the kernel; drag: the median of {DRAG_REPS} such drags, lowest: the")
+    lines.append("   lowest of them; 'new pixels/s': how often the pointer reached a new pixel)")
     reporter = request.config.pluginmanager.get_plugin("terminalreporter")
     capture = request.config.pluginmanager.get_plugin("capturemanager")
     with capture.global_and_fixture_disabled():
@@ -136,7 +138,7 @@ def frame_report(request):
 def _rate_rows(rows):
     """Table rows from (label, kind, rates); the median of Play leaves out the elevation explorer,
     whose Play adds one elevation every 0.5 s on purpose."""
-    out = [f"  {label:31s} {r['play']:8.1f} {r['drag']:8.1f} {r['moves']:14.1f} {r['pixels']:13.1f}"
+    out = [f"  {label:31s} {r['play']:8.1f} {r['drag']:8.1f} {r['drag_lowest']:8.1f} {r['moves']:14.1f} {r['pixels']:13.1f}"
            for label, _kind, r in rows]
     plays = [r["play"] for _label, kind, r in rows if kind != "elevation"]
     drags = [r["drag"] for _label, _kind, r in rows]
@@ -335,7 +337,7 @@ def _drag(session, explorer, steps=60):
     return {**h, "dx": dx, "dy": dy}
 
 
-# how many times the measured drag crosses its segment (about 30 px) in 2 s: 9 gives some 120 px/s,
+# how many times the measured drag crosses its segment (28-34 px) in 2 s: 9 gives 120-150 px/s,
 # a slow hand; once (15 px/s) the pointer reaches a new pixel only 13-20 times a second, which is then
 # all that a drag can show, whatever the explorer's speed
 DRAG_SWEEPS = int(os.environ.get("DRAG_SWEEPS", "9"))
@@ -363,6 +365,32 @@ def _drag_rate(session, explorer, handle, dx, dy, seconds=2.0, sweeps=None):
     finally:
         B.set_snap(session.page, explorer["uid"], snapping)
     return rates
+
+
+DRAG_REPS = 3  # drags per explorer, there and back; the table gives their median and the lowest
+
+
+def _drag_rates(session, explorer, handle, dx, dy, reps=DRAG_REPS):
+    """``reps`` drags of the same handle (looked up again before each, where the last one left it),
+    alternately by (dx, dy) and back. Returns the frame rate of each drag, and the medians of the
+    mouse moves and of the moves to a new pixel per second."""
+    canvas = session.canvas(explorer)
+    fps, moves, pixels = [], [], []
+    for k in range(reps):
+        now = [e for e in session.describe() if e["uid"] == explorer["uid"]][0]["handles"]
+        current = [h for h in now if (h["name"], h["index"]) == (handle["name"], handle["index"])][0]
+        sign = 1 if k % 2 == 0 else -1
+        f, m, p = _drag_rate(session, explorer, current, sign * dx, sign * dy)
+        fps.append(f)
+        moves.append(m)
+        pixels.append(p)
+        B.settle(canvas)
+    return fps, statistics.median(moves), statistics.median(pixels)
+
+
+def _rates(fps_play, drags, moves, pixels):
+    return {"play": round(fps_play, 2), "drag": round(statistics.median(drags), 2), "drag_lowest": round(min(drags), 2),
+            "drags": [round(d, 2) for d in drags], "moves": round(moves, 2), "pixels": round(pixels, 2)}
 
 
 def _check_drag_moved(session, explorer, handle):
@@ -459,13 +487,12 @@ def test_explorer_reacts_to_slider_play_and_drag(demo, kind):
     explorer = [e for e in demo.describe() if e["uid"] == explorer["uid"]][0]
     moved = [h for h in explorer["handles"] if (h["name"], h["index"]) == (handle["name"], handle["index"])][0]
     B.settle(canvas)
-    fps_drag, moves, pixels = _drag_rate(demo, explorer, moved, -handle["dx"], -handle["dy"])
+    drags, moves, pixels = _drag_rates(demo, explorer, moved, -handle["dx"], -handle["dy"])
     _wait_change(demo, explorer, text3, img3, "the page's own drag")
 
-    FRAME_RATES[kind] = {"play": round(fps_play, 2), "drag": round(fps_drag, 2), "moves": round(moves, 2),
-                         "pixels": round(pixels, 2)}
+    FRAME_RATES[kind] = _rates(fps_play, drags, moves, pixels)
     assert fps_play > 0, f"{kind}: no frame drawn while playing"
-    assert fps_drag > 0, f"{kind}: no frame drawn while dragging"
+    assert min(drags) > 0, f"{kind}: no frame drawn while dragging"
 
 
 # Every chapter that uses the explorers; BROWSER_CHAPTERS="02_de_casteljau,05_rational_bezier" (or "none")
@@ -494,11 +521,9 @@ def test_chapter_notebook_explorers(page, lab, chapter):
         fps_play = _play(session, explorer)
         B.settle(canvas)
         handle, dx, dy = _handle_to_drag(session, explorer)
-        fps_drag, moves, pixels = _drag_rate(session, explorer, handle, dx, dy)
-        B.settle(canvas)
-        CHAPTER_RATES.append({"chapter": chapter.stem, "kind": explorer["kind"], "play": round(fps_play, 2),
-                              "drag": round(fps_drag, 2), "moves": round(moves, 2), "pixels": round(pixels, 2)})
-        assert fps_play > 0 and fps_drag > 0, f"{chapter.stem}, {explorer['kind']}: no frame drawn"
+        drags, moves, pixels = _drag_rates(session, explorer, handle, dx, dy)
+        CHAPTER_RATES.append({"chapter": chapter.stem, "kind": explorer["kind"], **_rates(fps_play, drags, moves, pixels)})
+        assert fps_play > 0 and min(drags) > 0, f"{chapter.stem}, {explorer['kind']}: no frame drawn"
 
 
 def test_browser_console_has_no_errors(page, lab):
