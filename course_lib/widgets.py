@@ -2010,22 +2010,17 @@ def _shading_bands(support, domain):
     >>> _shading_bands((1, 2), None)
     [(1, 2, 'support')]
     """
-    (a, b) = support
-    if not a <= b:
-        raise ValueError(f"A band must satisfy x0 <= x1; got the support ({a}, {b}).")
-    if domain is None:
-        return [(a, b, "support")] if a < b else []
-    c, e = domain
-    if not c <= e:
-        raise ValueError(f"A band must satisfy x0 <= x1; got the domain ({c}, {e}).")
-    cuts = sorted({a, b, c, e})
+    spans = {"support": support} if domain is None else {"support": support, "domain": domain}
+    for name, (lo, hi) in spans.items():
+        if not lo <= hi:
+            raise ValueError(f"A band must satisfy x0 <= x1; got the {name} ({lo}, {hi}).")
+    cuts = sorted({x for span in spans.values() for x in span})
     out = []
     for x0, x1 in zip(cuts, cuts[1:]):
         mid = (x0 + x1) / 2
-        inside = (a <= mid <= b, c <= mid <= e)
-        what = {(True, True): "both", (True, False): "support", (False, True): "domain"}.get(inside)
-        if what is not None:
-            out.append((x0, x1, what))
+        inside = {name for name, (lo, hi) in spans.items() if lo <= mid <= hi}
+        if inside:
+            out.append((x0, x1, "both" if len(inside) == 2 else inside.pop()))
     return out
 
 
@@ -2144,6 +2139,8 @@ class BasisExplorer(Explorer):
         A["shading"] = ax.add_collection(PolyCollection([], linewidths=0, zorder=-1,
                                                         transform=ax.get_xaxis_transform()))
         self.shading = []  # (x0, x1, what) of each band drawn, what in {"support", "domain", "both"}
+        # the bands' colours over what shows under them: the figure's background (the axes have none)
+        self._shading_colours = _shading_colours(ax.get_facecolor() if ax.axison else self.fig.get_facecolor())
         A["basis"] = ax.add_collection(LineCollection([], lw=1.6, zorder=3))
         A["selected"], = ax.plot([], [], color=pal["vermillion"], lw=3.2, zorder=4)
         A["sum"], = ax.plot([], [], **_plotting.style("sum"))
@@ -2286,8 +2283,7 @@ class BasisExplorer(Explorer):
         A["selected"].set_data(ts, N[:, i])
         domain = None if d["domain"] is None else tuple(float(v) for v in d["domain"])
         self.shading = _shading_bands((float(Uf[i]), float(Uf[i + dgr + 1])), domain)
-        # what shows under the bands: the axes' own background, or the figure's where it is hidden
-        colours = _shading_colours(self.ax.get_facecolor() if self.ax.axison else self.fig.get_facecolor())
+        colours = self._shading_colours
         A["shading"].set_verts([[(x0, 0), (x1, 0), (x1, 1), (x0, 1)] for x0, x1, _w in self.shading])
         A["shading"].set_facecolors([colours[w] for _x0, _x1, w in self.shading])
         j = s["knot"]
