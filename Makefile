@@ -1,35 +1,47 @@
-# Two commands for a fresh Linux machine with Python 3 (no conda):
-#   make lab    create .venv and open the course in JupyterLab
-#   make test   create .venv and run every test (unit, doctests, notebooks, browser, grading)
+# Three commands for a fresh Linux machine with Python 3.10-3.13 (no conda):
+#   make lab    create .venv and open the course in JupyterLab (your work goes to workspace/)
+#   make test   create .venv and run every test tier (unit, notebooks, grading, browser)
+#   make quick  the fast unit tests (under a minute)
+# Both set-up commands install the exact versions of requirements/lock.txt (the tested set).
 PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
+UV     := $(VENV)/bin/uv
 STAMP  := $(VENV)/.installed
+LOCK   := requirements/lock.txt
+UV_VERSION := 0.13.15
 PORT   ?= 8888
 
-.PHONY: lab test quick notebooks check-notebooks grade benchmarks clean
+.PHONY: lab test quick test-chapter notebooks check-notebooks grade benchmarks lock clean
 
-$(STAMP): pyproject.toml tools/configure_lab.py
+# the environment: uv installs the lock's exact versions (pip does it when uv cannot be had)
+$(STAMP): pyproject.toml $(LOCK) tools/configure_lab.py
 	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e ".[test]"
+	if $(PY) -m pip install --quiet --disable-pip-version-check "uv==$(UV_VERSION)"; then \
+	  $(UV) pip install --quiet --python $(PY) -r $(LOCK) && \
+	  $(UV) pip install --quiet --python $(PY) --no-deps -e . ; \
+	else \
+	  $(PY) -m pip install --quiet -r $(LOCK) && $(PY) -m pip install --quiet --no-deps -e . ; \
+	fi
 	$(PY) tools/configure_lab.py
 	touch $(STAMP)
 
 lab: $(STAMP)
 	$(PY) tools/student_lab.py --port $(PORT)
 
-# Unit tests, doctests, grading and browser tests first, then the chapter notebooks under nbval;
-# both always run, and the target fails if either fails.
+# every tier, each timed; all run even when one fails, and the target fails if any failed
 test: $(STAMP)
 	$(PY) tools/ensure_system_packages.py
-	status=0; \
-	$(PY) -m pytest -p no:cacheprovider tests course_lib -q -ra || status=1; \
-	$(PY) -m pytest -p no:cacheprovider --nbval-lax --nbval-sanitize-with tools/nbval_sanitize.cfg solutions -q -ra || status=1; \
-	exit $$status
+	$(PY) tools/run_tests.py
 
 quick: $(STAMP)
-	$(PY) -m pytest -p no:cacheprovider tests course_lib -q -m "not browser and not grading"
+	$(PY) tools/run_tests.py --quick
+
+# one chapter's notebook, student notebook, grading and explorers: make test-chapter CH=05
+test-chapter: $(STAMP)
+	@test -n "$(CH)" || { echo "make test-chapter: give the chapter, e.g. make test-chapter CH=05"; exit 2; }
+	$(PY) tools/ensure_system_packages.py
+	$(PY) tools/run_tests.py --chapter $(CH)
 
 notebooks: $(STAMP)
 	$(PY) tools/make_student_notebooks.py
@@ -48,6 +60,11 @@ benchmarks: $(STAMP)
 	$(PY) benchmarks/grading_throughput.py
 	$(PY) tools/ensure_system_packages.py
 	$(PY) benchmarks/browser_frames.py
+
+# refresh the lock from pyproject.toml (newest releases that satisfy it), then run make test
+lock: $(STAMP)
+	$(UV) pip compile pyproject.toml --extra test --universal --fork-strategy fewest \
+	  --python-version 3.10 --upgrade --quiet -o $(LOCK)
 
 clean:
 	rm -rf $(VENV) .pytest_cache artifacts

@@ -1,7 +1,13 @@
-"""Helpers of ``tests/test_browser.py``: a throw-away JupyterLab server, Chromium through Playwright, and
-the scripts the page runs (frame counting, running cells, asking the kernel for positions).
+"""Helpers of ``tests/test_browser.py`` and ``benchmarks/browser_frames.py``: a throw-away JupyterLab
+server, Chromium through Playwright, the scripts the page runs (frame counting, running cells, asking
+the kernel for positions), one open notebook (:class:`NotebookSession`) and the interactions with an
+explorer (slider, Play, drag).
 
-Nothing here runs on import; ``tests/test_browser.py`` uses it. Also usable by hand::
+Every wait here waits for an event (a frame drawn, a readout changed, the kernel idle) with a bound
+far above what it takes on a busy machine; nothing compares a duration. Frame rates are measured by
+``benchmarks/browser_frames.py`` only.
+
+Nothing here runs on import. Also usable by hand::
 
     .venv/bin/python -c "from tests.browser_support import *; print(find_chromium())"
 """
@@ -574,3 +580,192 @@ def settle(locator, quiet=0.6, timeout=20):
         elif time.monotonic() - since >= quiet:
             return now
     return last
+
+
+# ----------------------------------------------------------------------------------------------
+# one notebook in the page, and the interactions with its explorers
+# ----------------------------------------------------------------------------------------------
+
+# generous bounds for the events the checks wait for: a loaded two-core machine takes seconds where
+# an idle one takes a tenth of a second; a bound is only hit when something is broken
+EVENT_TIMEOUT = 120
+
+
+class NotebookSession:
+    """One notebook open in the page (the previous one is closed and its kernel shut down), all cells run."""
+
+    def __init__(self, page, lab, rel_path):
+        self.page = page
+        self.lab = lab
+        self.rel_path = rel_path
+        self.name = rel_path.split("/")[-1].removesuffix(".ipynb")
+        lab.start_kernel_for(rel_path)
+        open_notebook(page, lab, rel_path)
+        self.page.evaluate(RUN_ALL)
+        self.state = wait_until_idle(self.page, timeout=600)
+        self.problems = self.page.evaluate(OUTPUT_PROBLEMS)
+        self.unexecuted = [i for i, p in enumerate(self.state["prompts"]) if not re.fullmatch(r"\[\d+\]:", p)]
+        self.explorers = []
+        if not self.problems and not self.unexecuted:
+            self.explorers = wait_for(self._all_rendered, 2 * EVENT_TIMEOUT, interval=0.5,
+                                      message="every explorer's canvas to be drawn")
+
+    def check_executed(self):
+        assert self.problems == [], f"error or stderr output in {self.rel_path}:\n" + "\n---\n".join(self.problems)
+        assert self.unexecuted == [], f"{self.rel_path}: code cells {self.unexecuted} were not executed"
+
+    def _all_rendered(self):
+        explorers = self.describe()
+        for e in explorers:
+            canvas = self.canvas(e)
+            if canvas.count() == 0 or frames(canvas) < 1:
+                return None
+        return explorers
+
+    def describe(self):
+        return kernel_json(self.page, DESCRIBE_CODE, timeout=EVENT_TIMEOUT)
+
+    def current(self, explorer):
+        """The explorer's description as the kernel gives it now (handles where they are now)."""
+        return [e for e in self.describe() if e["uid"] == explorer["uid"]][0]
+
+    def root(self, explorer):
+        return self.page.locator(f".{explorer['css_class']}")
+
+    def canvas(self, explorer):
+        return self.root(explorer).locator(".jupyter-matplotlib-canvas-div canvas").first
+
+    def readout(self, explorer):
+        return self.root(explorer).locator(".explorer-readout").first
+
+    def shot(self, explorer, step):
+        ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        self.canvas(explorer).screenshot(path=str(ARTIFACTS / f"{self.name}-{explorer['kind']}-{step}.png"))
+
+    def screenshot(self):
+        ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        self.page.screenshot(path=str(ARTIFACTS / f"{self.name}-page.png"), full_page=True)
+
+
+def wait_for_frame(canvas, after: int, what: str, timeout=EVENT_TIMEOUT) -> int:
+    """Wait until the canvas has drawn more than ``after`` images; return the count."""
+    return wait_for(lambda: frames(canvas) > after and frames(canvas), timeout, interval=0.1,
+                    message=f"a frame drawn after {what}")
+
+
+def wait_change(session, explorer, before_text, before_img, what, timeout=EVENT_TIMEOUT):
+    """Wait until the readout differs from ``before_text`` and the figure from ``before_img``
+    (more than 30 pixels); return the new readout and image."""
+    readout, canvas = session.readout(explorer), session.canvas(explorer)
+    wait_for(lambda: readout.inner_text() != before_text, timeout,
+             message=f"{explorer['kind']}: readout change after {what}")
+
+    def new_picture():
+        settle(canvas)
+        img = image_of(canvas)
+        return (img,) if changed_pixels(before_img, img) > 30 else None
+
+    img = wait_for(new_picture, timeout, interval=0.2,
+                   message=f"{explorer['kind']}: the figure to change after {what} (its readout did)")[0]
+    return readout.inner_text(), img
+
+
+def slider_handle(session, explorer):
+    handle = session.root(explorer).locator(".explorer-main-slider .noUi-handle").first
+    assert handle.count() == 1, f"{explorer['kind']}: no main slider handle"
+    handle.scroll_into_view_if_needed()
+    return handle
+
+
+def press_slider(session, explorer, presses=6):
+    """Move the main slider with the keyboard (arrow keys on the focused handle)."""
+    handle = slider_handle(session, explorer)
+    handle.focus()
+    for _ in range(presses):
+        session.page.keyboard.press("ArrowRight")
+
+
+def drag_slider(session, explorer, dx=40):
+    """Move the main slider with the mouse."""
+    box = slider_handle(session, explorer).bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    mouse = session.page.mouse
+    mouse.move(x, y)
+    mouse.down()
+    mouse.move(x + dx, y, steps=8)
+    mouse.up()
+
+
+def play_buttons(session, explorer):
+    buttons = session.root(explorer).locator(".explorer-play button")
+    assert buttons.count() >= 2, f"{explorer['kind']}: play widget without play/pause buttons"
+    return buttons
+
+
+def play_until_frame(session, explorer, timeout=EVENT_TIMEOUT) -> int:
+    """Press Play, wait until the canvas draws a new frame, press pause; return the frames drawn."""
+    canvas = session.canvas(explorer)
+    buttons = play_buttons(session, explorer)
+    f0 = frames(canvas)
+    buttons.nth(0).click()
+    try:
+        f1 = wait_for_frame(canvas, f0, "pressing Play", timeout)
+    finally:
+        buttons.nth(1).click()  # pause
+    return f1 - f0
+
+
+def handle_to_drag(session, explorer):
+    """The handle the tests drag, and by how much: an interior knot (basis) or the second point."""
+    handles = session.current(explorer)["handles"]
+    assert handles, f"{explorer['kind']}: nothing to drag"
+    if explorer["kind"] == "basis":
+        # an interior knot with room on its right (a knot is held between its neighbours)
+        inner = [h for h in handles[1:-1] if h["data"][0] < handles[h["index"] + 1]["data"][0]]
+        assert inner, f"basis: no interior knot can move right: {[h['data'][0] for h in handles]}"
+        return inner[len(inner) // 2], 28.0, 0.0
+    return (handles[1] if len(handles) > 2 else handles[-1]), 26.0, -22.0
+
+
+def drag(session, explorer, steps=30):
+    """Drag the handle of :func:`handle_to_drag` with Playwright's mouse; return it with dx, dy."""
+    canvas = session.canvas(explorer)
+    canvas.scroll_into_view_if_needed()
+    h, dx, dy = handle_to_drag(session, explorer)
+    box = canvas.bounding_box()
+    x0, y0 = box["x"] + h["x"], box["y"] + h["y"]
+    mouse = session.page.mouse
+    mouse.move(x0, y0)
+    mouse.down()
+    mouse.move(x0 + dx, y0 + dy, steps=steps)
+    mouse.up()
+    return {**h, "dx": dx, "dy": dy}
+
+
+def moved_handles(before_explorer, after_explorer):
+    """(name, index) of the handles whose data differ between two descriptions of one explorer."""
+    import math
+
+    before = {(h["name"], h["index"]): h["data"] for h in before_explorer["handles"]}
+    return [(h["name"], h["index"]) for h in after_explorer["handles"]
+            if (h["name"], h["index"]) in before
+            and not all(math.isclose(a, b, abs_tol=1e-9) for a, b in zip(h["data"], before[(h["name"], h["index"])]))]
+
+
+def page_drag(session, explorer, handle, dx, dy, seconds=2.0, sweeps=1):
+    """The page itself drags ``handle`` with one mouse event per display frame (as a real mouse
+    does), back and forth ``sweeps`` times between the handle and ``(dx, dy)`` away from it, ending
+    there, with snapping off (so every move to a new pixel changes the figure). Returns the frames
+    drawn and what the page reports (moves, moves to a new pixel, seconds)."""
+    canvas = session.canvas(explorer)
+    snapping = set_snap(session.page, explorer["uid"], False)
+    try:
+        settle(canvas)
+        box = canvas.bounding_box()
+        x0, y0 = box["x"] + handle["x"], box["y"] + handle["y"]
+        f0 = frames(canvas)
+        run = canvas.evaluate(f"(c) => ({SYNTHETIC_DRAG})([c, {x0}, {y0}, {dx}, {dy}, {seconds * 1000}, {sweeps}])")
+        drawn = frames(canvas) - f0
+    finally:
+        set_snap(session.page, explorer["uid"], snapping)
+    return drawn, run

@@ -120,3 +120,83 @@ def test_every_install_path_applies_the_lab_configuration():
     assert "python tools/configure_lab.py" in post_build.read_text(), "Binder's postBuild must apply it"
     assert post_build.stat().st_mode & 0o111, "postBuild must be executable"
     assert "tools/configure_lab.py" in (ROOT / "README.md").read_text(), "the README must say how to apply it"
+
+
+# --- the lock file: exact versions that make lab and make test install ---
+
+LOCK = ROOT / "requirements" / "lock.txt"
+
+
+def _normal(name: str) -> str:
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def _lock():
+    """``{name: [(version, marker or None)]}`` of requirements/lock.txt."""
+    from packaging.markers import Marker
+
+    pins = {}
+    for line in LOCK.read_text().splitlines():
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        spec, _, marker = line.partition(";")
+        match = re.fullmatch(r"([A-Za-z0-9_.\-]+)==([^\s]+)", spec.strip())
+        assert match, f"requirements/lock.txt: every line must pin one exact version (name==version); got {line!r}"
+        pins.setdefault(_normal(match.group(1)), []).append((match.group(2), Marker(marker) if marker.strip() else None))
+    return pins
+
+
+def test_lock_satisfies_pyproject():
+    from packaging.requirements import Requirement
+
+    data = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    reqs = list(data["project"]["dependencies"]) + list(data["project"]["optional-dependencies"]["test"])
+    pins = _lock()
+    problems = []
+    for text in reqs:
+        req = Requirement(text)
+        found = pins.get(_normal(req.name))
+        if not found:
+            problems.append(f"{req.name}: not in the lock")
+            continue
+        problems += [f"{req.name}=={v} does not satisfy {text!r}" for v, _m in found
+                     if not req.specifier.contains(v, prereleases=True)]
+    assert not problems, "requirements/lock.txt does not satisfy pyproject.toml (run make lock): " + "; ".join(problems)
+
+
+def test_environment_has_the_locked_versions():
+    """The environment running the tests is the tested set: every package of the lock that applies to
+    this Python is installed at exactly its locked version (make lab and make test install it)."""
+    from importlib import metadata
+
+    wrong = []
+    for name, entries in _lock().items():
+        for version, marker in entries:
+            if marker is not None and not marker.evaluate():
+                continue
+            try:
+                have = metadata.version(name)
+            except metadata.PackageNotFoundError:
+                wrong.append(f"{name} missing (locked {version})")
+                continue
+            if have != version:
+                wrong.append(f"{name} {have} (locked {version})")
+    assert not wrong, ("the environment differs from requirements/lock.txt; remove .venv and run make test again: "
+                       + ", ".join(sorted(wrong)))
+
+
+def test_set_up_commands_install_the_lock():
+    makefile = (ROOT / "Makefile").read_text()
+    assert re.search(r"^LOCK\s*:=\s*requirements/lock\.txt$", makefile, re.M)
+    rule = re.search(r"^\$\(STAMP\):(.*)\n((?:\t.*\n)+)", makefile, re.M)
+    assert "$(LOCK)" in rule.group(1).split(), "a change of the lock must redo the venv"
+    assert rule.group(2).count("-r $(LOCK)") == 2, "both install paths (uv, and pip without it) install the lock"
+    assert "--no-deps -e ." in rule.group(2), "the course itself is installed without resolving again"
+    for target in ("lab", "test", "quick"):
+        assert re.search(rf"^{target}: \$\(STAMP\)$", makefile, re.M), f"make {target} must use the locked venv"
+    # the lock says how it was made, and make lock makes it the same way
+    header = LOCK.read_text().splitlines()[1]
+    lock_rule = re.search(r"^lock:.*\n((?:\t.*\n)+)", makefile, re.M).group(1).replace("\\\n", " ")
+    for option in ("--extra test", "--universal", "--fork-strategy fewest", "--python-version 3.10"):
+        assert option in header and option in " ".join(lock_rule.split()), option

@@ -392,8 +392,12 @@ def _sha(path: pathlib.Path) -> str:
 
 
 def _graded_chapters():
+    """The chapters with grading cases; ``GRADING_CHAPTERS=05_rational_bezier,...`` (``make
+    test-chapter``) keeps only those (the fixture assignment is always graded)."""
     files = S.case_files()
-    return [c for c in S.chapter_names() if c in files and c not in S.NO_EXERCISES]
+    found = [c for c in S.chapter_names() if c in files and c not in S.NO_EXERCISES]
+    wanted = {c.strip() for c in os.environ.get("GRADING_CHAPTERS", "").split(",") if c.strip()}
+    return [c for c in found if c in wanted] if wanted else found
 
 
 @pytest.fixture(scope="session")
@@ -450,7 +454,8 @@ def test_at_least_two_chapters_have_grading_cases():
     chapters = [c for c in S.chapter_names() if c not in S.NO_EXERCISES]
     if not chapters:
         pytest.skip("no chapter notebooks in solutions/ yet")
-    with_cases = _graded_chapters()
+    files = S.case_files()
+    with_cases = [c for c in chapters if c in files]
     missing = [c for c in chapters if c not in with_cases]
     assert len(with_cases) >= 2, (
         f"the grading tests need grading cases for at least two chapters; found {with_cases}. "

@@ -94,17 +94,134 @@ def test_generation_is_deterministic(regenerated):
     assert msn.compare(base / "first", base / "second", names, names) == []
 
 
-def test_check_mode_reports_a_stale_tree(tmp_path):
+def _gen(*args):
+    return msn.main(["--source", str(args[0]), "--release", str(args[1]), *args[2:]])
+
+
+def _lab_footprint(release, chapter):
+    """What a JupyterLab session leaves in a release folder, as in notebooks/ after ``jupyter lab``:
+    checkpoints, the collaboration store, a copy of the notebook, a saved figure, answers typed in."""
+    folder = release / chapter
+    nb = folder / f"{chapter}.ipynb"
+    (folder / ".ipynb_checkpoints").mkdir()
+    shutil.copy(nb, folder / ".ipynb_checkpoints" / f"{chapter}-checkpoint.ipynb")
+    (release / ".jupyter_ystore.db").write_bytes(b"SQLite format 3\0")
+    (release / ".virtual_documents").mkdir()
+    shutil.copy(nb, folder / f"{chapter}-Copy1.ipynb")
+    (folder / "my_figure.png").write_bytes(b"\x89PNG")
+    text = nb.read_text(encoding="utf-8")
+    assert "raise NotImplementedError()" in text
+    nb.write_text(text.replace("raise NotImplementedError()", "return 42  # my answer", 1), encoding="utf-8")
+    return nb
+
+
+def test_a_lab_session_never_makes_the_check_fail_nor_loses_answers(tmp_path, capsys):
     release = tmp_path / "release"
-    assert msn.main(["--source", str(FIXTURE_SOURCE), "--release", str(release)]) == 0
-    assert msn.main(["--check", "--source", str(FIXTURE_SOURCE), "--release", str(release)]) == 0
-    path = release / FIXTURE / f"{FIXTURE}.ipynb"
-    path.write_text(path.read_text(encoding="utf-8").replace("lerp", "lirp"), encoding="utf-8")
-    (release / FIXTURE / "stray.txt").write_text("not generated\n", encoding="utf-8")
-    assert msn.main(["--check", "--source", str(FIXTURE_SOURCE), "--release", str(release)]) == 1
-    assert msn.main(["--source", str(FIXTURE_SOURCE), "--release", str(release)]) == 0
-    assert not (release / FIXTURE / "stray.txt").exists()
-    assert msn.main(["--check", "--source", str(FIXTURE_SOURCE), "--release", str(release)]) == 0
+    assert _gen(FIXTURE_SOURCE, release) == 0
+    answered = _lab_footprint(release, FIXTURE)
+    mine = answered.read_text(encoding="utf-8")
+    capsys.readouterr()
+    assert _gen(FIXTURE_SOURCE, release, "--check") == 0
+    out = capsys.readouterr().out
+    assert f"kept:    release/{FIXTURE}/{FIXTURE}.ipynb has local edits" in out
+    assert f"ignored: release/{FIXTURE}/{FIXTURE}-Copy1.ipynb is not generated" in out
+    assert "checkpoint" not in out and "ystore" not in out
+    # regenerating says what it would replace and stops; the answers are still there
+    assert _gen(FIXTURE_SOURCE, release) == 2
+    err = capsys.readouterr().err
+    assert f"{FIXTURE}/{FIXTURE}.ipynb" in err and "--force" in err and "Nothing was written" in err
+    assert answered.read_text(encoding="utf-8") == mine
+    assert _gen(FIXTURE_SOURCE, release, "--dry-run") == 0
+    assert "replace (edited!)" in capsys.readouterr().out and answered.read_text(encoding="utf-8") == mine
+    # --force replaces it after saving it; what the generator does not make stays
+    assert _gen(FIXTURE_SOURCE, release, "--force") == 0
+    saved = list((release / msn.BACKUPS).rglob(f"{FIXTURE}.ipynb"))
+    assert len(saved) == 1 and saved[0].read_text(encoding="utf-8") == mine
+    assert "my answer" not in answered.read_text(encoding="utf-8")
+    for kept in (f"{FIXTURE}/{FIXTURE}-Copy1.ipynb", f"{FIXTURE}/my_figure.png", ".jupyter_ystore.db",
+                 f"{FIXTURE}/.ipynb_checkpoints/{FIXTURE}-checkpoint.ipynb"):
+        assert (release / kept).exists(), kept
+    assert _gen(FIXTURE_SOURCE, release, "--check") == 0
+
+
+def test_check_reports_a_stale_tree_and_regeneration_updates_it(tmp_path, capsys):
+    source, release = tmp_path / "source", tmp_path / "release"
+    shutil.copytree(FIXTURE_SOURCE, source)
+    assert _gen(source, release) == 0
+    nb = source / FIXTURE / f"{FIXTURE}.ipynb"
+    nb.write_text(nb.read_text(encoding="utf-8").replace("lerp", "lirp"), encoding="utf-8")
+    assert _gen(source, release, "--check") == 1
+    assert f"differs: release/{FIXTURE}/{FIXTURE}.ipynb" in capsys.readouterr().out
+    assert _gen(source, release) == 0          # the generator's own file: replaced without asking
+    assert "lirp" in (release / FIXTURE / f"{FIXTURE}.ipynb").read_text(encoding="utf-8")
+    assert _gen(source, release, "--check") == 0
+    # an assignment whose source is gone: its generated files are stale, then removed
+    shutil.copytree(source / FIXTURE, source / "second")
+    (source / "second" / f"{FIXTURE}.ipynb").rename(source / "second" / "second.ipynb")
+    assert _gen(source, release) == 0 and (release / "second" / "second.ipynb").exists()
+    shutil.rmtree(source / "second")
+    capsys.readouterr()
+    assert _gen(source, release, "--check") == 1
+    assert "stale:   release/second/second.ipynb" in capsys.readouterr().out
+    assert _gen(source, release) == 0 and not (release / "second").exists()
+    assert _gen(source, release, "--check") == 0
+
+
+def _git(cwd, *args):
+    subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", *args], cwd=cwd, check=True,
+                   capture_output=True)
+
+
+def test_in_a_git_checkout_committed_files_are_judged_and_local_edits_kept(tmp_path, capsys):
+    repo = tmp_path / "repo"
+    release = repo / "notebooks"
+    repo.mkdir()
+    _git(repo, "init", "-q")
+    assert _gen(FIXTURE_SOURCE, release) == 0
+    (release / msn.RECORD).unlink()              # a fresh clone has no record: git alone decides
+    _git(repo, "add", "-A")
+    _git(repo, "commit", "-q", "-m", "release")
+    nb = _lab_footprint(release, FIXTURE)
+    capsys.readouterr()
+    assert _gen(FIXTURE_SOURCE, release, "--check") == 0
+    assert "has local edits" in capsys.readouterr().out
+    # the same edit committed is a hand-edited release: the check fails on it
+    _git(repo, "add", str(nb))
+    _git(repo, "commit", "-q", "-m", "edited by hand")
+    assert _gen(FIXTURE_SOURCE, release, "--check") == 1
+    assert f"differs: notebooks/{FIXTURE}/{FIXTURE}.ipynb" in capsys.readouterr().out
+    assert _gen(FIXTURE_SOURCE, release) == 0    # committed: git keeps it, so it is replaced freely
+    assert _gen(FIXTURE_SOURCE, release, "--check") == 0
+
+
+def test_stray_notebooks_of_the_source_are_not_part_of_the_assignment(tmp_path):
+    source, release = tmp_path / "source", tmp_path / "release"
+    shutil.copytree(FIXTURE_SOURCE, source)
+    shutil.copy(source / FIXTURE / f"{FIXTURE}.ipynb", source / FIXTURE / "Untitled-Copy1.ipynb")
+    (source / FIXTURE / ".ipynb_checkpoints").mkdir()
+    shutil.copy(source / FIXTURE / f"{FIXTURE}.ipynb", source / FIXTURE / ".ipynb_checkpoints" / "x-checkpoint.ipynb")
+    assert _gen(source, release) == 0
+    assert sorted(p.name for p in (release / FIXTURE).iterdir()) == [f"{FIXTURE}.ipynb"]
+
+
+def test_the_student_lab_works_in_a_workspace_it_never_overwrites(tmp_path):
+    notebooks, ws = tmp_path / "notebooks", tmp_path / "workspace"
+    (notebooks / "01_a").mkdir(parents=True)
+    (notebooks / "01_a" / "01_a.ipynb").write_text("course v1\n")
+    (notebooks / "01_a" / ".ipynb_checkpoints").mkdir()
+    (notebooks / "01_a" / ".ipynb_checkpoints" / "01_a-checkpoint.ipynb").write_text("x\n")
+    assert student_lab.prepare_workspace(notebooks, ws) == ["copied 01_a/01_a.ipynb into workspace/"]
+    assert not (ws / "01_a" / ".ipynb_checkpoints").exists()
+    (ws / "01_a" / "01_a.ipynb").write_text("my answers\n")
+    (notebooks / "02_b").mkdir()
+    (notebooks / "02_b" / "02_b.ipynb").write_text("new chapter\n")
+    assert student_lab.prepare_workspace(notebooks, ws) == ["copied 02_b/02_b.ipynb into workspace/"]
+    (notebooks / "01_a" / "01_a.ipynb").write_text("course v2\n")
+    (ws / "02_b" / "02_b.ipynb").unlink()        # deleted by the student: copied again, fresh
+    messages = student_lab.prepare_workspace(notebooks, ws)
+    assert any("newer version of 01_a/01_a.ipynb" in m and "is kept" in m for m in messages), messages
+    assert "copied 02_b/02_b.ipynb into workspace/" in messages
+    assert (ws / "01_a" / "01_a.ipynb").read_text() == "my answers\n"
 
 
 def test_check_runs_from_an_interpreter_without_nbgrader(tmp_path):
@@ -121,6 +238,7 @@ def test_check_runs_from_an_interpreter_without_nbgrader(tmp_path):
     assert result.returncode == 0, result.stdout + result.stderr
     assert "up to date" in result.stdout
     if not has_nbgrader:
+        (release / msn.RECORD).unlink()          # no record, no git: nothing says the edit is local
         (release / FIXTURE / f"{FIXTURE}.ipynb").write_text("{}\n", encoding="utf-8")
         result = subprocess.run([str(base_python), str(ROOT / "tools" / "make_student_notebooks.py"), "--check",
                                  "--source", str(FIXTURE_SOURCE), "--release", str(release)],
@@ -134,7 +252,7 @@ def test_generation_writes_nothing_but_the_release(tmp_path):
     after = {p.name for p in ROOT.iterdir()}
     assert after == before
     assert not (ROOT / "gradebook.db").exists()
-    assert sorted(p.name for p in (tmp_path / "release").iterdir()) == [FIXTURE]
+    assert sorted(p.name for p in (tmp_path / "release").iterdir() if not p.name.startswith(".")) == [FIXTURE]
 
 
 # --------------------------------------------------------------------------------------------------
@@ -265,7 +383,7 @@ def test_student_lab_page_config_disables_instructor_extensions(tmp_path):
     user_config = pathlib.Path(os.environ.get("JUPYTER_CONFIG_DIR", pathlib.Path.home() / ".jupyter"))
     before = sorted(str(p) for p in user_config.rglob("*")) if user_config.exists() else []
     proc = subprocess.Popen([sys.executable, str(ROOT / "tools" / "student_lab.py"), "--port", str(port), "--no-browser",
-                             "--", f"--IdentityProvider.token={token}", "--ServerApp.ip=127.0.0.1"],
+                             "--root", str(tmp_path / "workspace"), "--", f"--IdentityProvider.token={token}", "--ServerApp.ip=127.0.0.1"],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, start_new_session=True)
     try:
         html, deadline = None, time.monotonic() + 120
