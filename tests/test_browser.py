@@ -193,6 +193,14 @@ def test_course_lab_configuration_is_in_effect(demo):
         "configuration with `python tools/configure_lab.py` (make lab and make test do it)")
 
 
+def test_kernels_talk_to_jupyterlab_over_local_sockets(demo, lab):
+    """tools/configure_lab.py starts the kernels over local sockets (no TCP port another user could
+    listen to), so ipykernel has no reason for its plain-text warning."""
+    code = "import json\nfrom ipykernel.kernelapp import IPKernelApp\nprint(json.dumps(IPKernelApp.instance().transport))"
+    assert B.kernel_json(demo.page, code, timeout=B.EVENT_TIMEOUT) == "ipc"
+    assert "without encryption" not in lab.log()
+
+
 def test_demo_notebook_runs_without_errors(demo):
     demo.check_executed()
 

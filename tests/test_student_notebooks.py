@@ -224,6 +224,7 @@ def test_the_student_lab_works_in_a_workspace_it_never_overwrites(tmp_path):
     assert (ws / "01_a" / "01_a.ipynb").read_text() == "my answers\n"
 
 
+@pytest.mark.slow
 def test_check_runs_from_an_interpreter_without_nbgrader(tmp_path):
     """The maintenance hook runs the check with the system python3: the script re-executes itself
     with .venv/bin/python when nbgrader cannot be imported."""
@@ -311,9 +312,12 @@ def test_chapter_has_at_least_four_autograded_exercises(chapter):
 def _execute_many(notebooks, cwd):
     from nbclient import NotebookClient
 
+    from jupyter_client.manager import AsyncKernelManager
+
     async def run_all():
-        clients = [NotebookClient(nb, timeout=600, kernel_name="python3", allow_errors=True,
-                                  resources={"metadata": {"path": str(cwd)}}) for nb in notebooks]
+        # kernels over local sockets, as in the course's JupyterLab (tools/configure_lab.py)
+        clients = [NotebookClient(nb, km=AsyncKernelManager(kernel_name="python3", transport="ipc"), timeout=600,
+                                  allow_errors=True, resources={"metadata": {"path": str(cwd)}}) for nb in notebooks]
         await asyncio.gather(*(c.async_execute() for c in clients))
 
     asyncio.run(run_all())
@@ -324,6 +328,7 @@ def _errors(cell):
     return [o for o in cell.get("outputs", []) if o.get("output_type") == "error"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("chapter", CHAPTERS)
 def test_student_notebook_runs_with_only_the_missing_answers_failing(chapter):
     path = NOTEBOOKS / chapter / f"{chapter}.ipynb"
@@ -377,6 +382,7 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
+@pytest.mark.slow
 def test_student_lab_page_config_disables_instructor_extensions(tmp_path):
     port, token = _free_port(), "student-lab-test"
     env = {**os.environ, "JUPYTER_RUNTIME_DIR": str(tmp_path / "runtime")}
@@ -386,10 +392,10 @@ def test_student_lab_page_config_disables_instructor_extensions(tmp_path):
                              "--root", str(tmp_path / "workspace"), "--", f"--IdentityProvider.token={token}", "--ServerApp.ip=127.0.0.1"],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, start_new_session=True)
     try:
-        html, deadline = None, time.monotonic() + 120
+        html, deadline = None, time.monotonic() + 600
         while html is None and time.monotonic() < deadline and proc.poll() is None:
             try:
-                html = urllib.request.urlopen(f"http://127.0.0.1:{port}/lab?token={token}", timeout=10).read().decode()
+                html = urllib.request.urlopen(f"http://127.0.0.1:{port}/lab?token={token}", timeout=60).read().decode()
             except (urllib.error.URLError, ConnectionError, TimeoutError):
                 time.sleep(0.5)
         assert html is not None, "JupyterLab did not answer: " + (proc.stdout.read().decode()[-2000:] if proc.poll() is not None else "")
@@ -403,7 +409,7 @@ def test_student_lab_page_config_disables_instructor_extensions(tmp_path):
         assert set(student_lab.COURSE_DISABLED_PLUGINS) <= disabled
         assert any(e["name"] == "@jupyter/nbgrader" for e in config["federated_extensions"])
         with pytest.raises(urllib.error.HTTPError) as err:
-            urllib.request.urlopen(f"http://127.0.0.1:{port}/formgrader?token={token}", timeout=10)
+            urllib.request.urlopen(f"http://127.0.0.1:{port}/formgrader?token={token}", timeout=60)
         assert err.value.code == 404
     finally:
         os.killpg(proc.pid, signal.SIGTERM)

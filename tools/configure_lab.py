@@ -16,15 +16,42 @@ configuration is not touched), with JupyterLab's own command ``jupyter labextens
 
 Undo with ``jupyter labextension enable @jupyterlab/application-extension:faviconbusy``, or in
 JupyterLab's Plugin Manager.
+
+And the kernels JupyterLab starts talk to it over local sockets (``KernelManager.transport = "ipc"``,
+in ``etc/jupyter/jupyter_server_config.d/course_lib.json`` of the environment) instead of TCP ports.
+On TCP, any program of any user of the machine can listen to a kernel's output channel, which
+matters on a shared JupyterHub, and ipykernel (7.0 and later) says so in a warning for every kernel
+it starts ("Kernel is running over TCP without encryption"); the sockets live in the user's own
+runtime folder, which nobody else can read, and the warning is gone. Delete that file to go back to TCP.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import os
+import pathlib
 import subprocess
 import sys
 
 COURSE_DISABLED_PLUGINS = ("@jupyterlab/application-extension:faviconbusy",)
+SERVER_CONFIG = {"KernelManager": {"transport": "ipc"}}
+
+
+def server_config_path(prefix: str | None = None) -> pathlib.Path:
+    """The environment's server configuration file of the course."""
+    return pathlib.Path(prefix or sys.prefix) / "etc" / "jupyter" / "jupyter_server_config.d" / "course_lib.json"
+
+
+def server_config_in_effect(prefix: str | None = None) -> bool:
+    """True when the environment's JupyterLab starts its kernels with the course's transport (POSIX only:
+    elsewhere there are no local sockets and TCP stays)."""
+    if os.name != "posix":
+        return True
+    try:
+        return json.loads(server_config_path(prefix).read_text(encoding="utf-8")) == SERVER_CONFIG
+    except (OSError, ValueError):
+        return False
 
 
 def disabled_plugins() -> dict:
@@ -45,7 +72,12 @@ def missing() -> list[str]:
 
 
 def apply() -> None:
-    """Disable the course's plugins at the environment level with ``jupyter labextension disable``."""
+    """Disable the course's plugins at the environment level with ``jupyter labextension disable``, and
+    write the server configuration (kernels over local sockets)."""
+    if os.name == "posix":
+        path = server_config_path()
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(SERVER_CONFIG, indent=1) + "\n", encoding="utf-8")
     for name in missing():
         cmd = [sys.executable, "-m", "jupyterlab.labextensions", "disable", "--level=sys_prefix", name]
         done = subprocess.run(cmd, capture_output=True, text=True)
@@ -64,8 +96,12 @@ def main(argv=None) -> int:
         print("configure_lab: JupyterLab plugins still enabled in this environment: " + ", ".join(left)
               + f". Run: {sys.executable} tools/configure_lab.py", file=sys.stderr)
         return 1
+    if not server_config_in_effect():
+        print(f"configure_lab: {server_config_path()} does not start the kernels over local sockets. "
+              f"Run: {sys.executable} tools/configure_lab.py", file=sys.stderr)
+        return 1
     print("configure_lab: the course's JupyterLab configuration is in effect "
-          f"({', '.join(COURSE_DISABLED_PLUGINS)} off).")
+          f"({', '.join(COURSE_DISABLED_PLUGINS)} off; kernels over local sockets).")
     return 0
 
 

@@ -1,0 +1,62 @@
+"""The tier runner of ``make test`` (``tools/run_tests.py``): which notebooks it runs, how it restricts
+itself to one chapter, and how it counts."""
+
+from __future__ import annotations
+
+import json
+import pathlib
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+import run_tests as R  # noqa: E402
+
+
+def _course(tmp_path):
+    for name in ("01_a", "02_b", "03_c"):
+        (tmp_path / "solutions" / name).mkdir(parents=True)
+        (tmp_path / "solutions" / name / f"{name}.ipynb").write_text(json.dumps({"cells": []}))
+    # what JupyterLab leaves beside a chapter: never a notebook of the course
+    (tmp_path / "solutions" / "02_b" / "02_b-Copy1.ipynb").write_text("{}")
+    (tmp_path / "solutions" / "02_b" / ".ipynb_checkpoints").mkdir()
+    (tmp_path / "solutions" / "02_b" / ".ipynb_checkpoints" / "02_b-checkpoint.ipynb").write_text("{}")
+    (tmp_path / "solutions" / "04_empty").mkdir()
+    return tmp_path
+
+
+def test_only_each_chapters_own_notebook_is_run(tmp_path):
+    root = _course(tmp_path)
+    assert [p.name for p in R.chapter_notebooks(root)] == ["01_a.ipynb", "02_b.ipynb", "03_c.ipynb"]
+    assert [p.name for p in R.chapter_notebooks(root, "02")] == ["02_b.ipynb"]
+    assert [p.name for p in R.chapter_notebooks(root, "02_b")] == ["02_b.ipynb"]
+
+
+def test_the_real_chapters_and_a_chapter_option():
+    names = [p.stem for p in R.chapter_notebooks()]
+    assert names and names == sorted(names) and all(p.parent.name == p.stem for p in R.chapter_notebooks())
+    first = names[0]
+    assert R.resolve_chapter(first.split("_", 1)[0]) == first
+    with pytest.raises(SystemExit, match="--chapter must name one chapter"):
+        R.resolve_chapter("no_such_chapter")
+    tiers = {tier: (argv, env) for tier, argv, env in R.commands(R.TIERS, chapter=first)}
+    assert tiers["notebooks"][0][-1].endswith(f"{first}/{first}.ipynb")
+    assert tiers["grading"][1] == {"GRADING_CHAPTERS": first} and tiers["browser"][1] == {"BROWSER_CHAPTERS": first}
+    assert tiers["unit"][0][-2:] == ["-k", first]
+
+
+def test_every_tier_runs_and_the_summary_counts(tmp_path):
+    quick = dict((t, a) for t, a, _e in R.commands(["unit"], quick=True))
+    assert "not slow" in " ".join(quick["unit"]) and "-n" in quick["unit"]
+    full = [t for t, _a, _e in R.commands(R.TIERS)]
+    assert full == ["unit", "notebooks", "grading", "browser"]
+    ok = tmp_path / "test_ok.py"
+    ok.write_text("def test_a():\n    assert True\n\ndef test_b():\n    assert True\n")
+    bad = tmp_path / "test_bad.py"
+    bad.write_text("def test_c():\n    assert 1 == 2\n")
+    py = [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-q", "-o", "addopts=", "--rootdir", str(tmp_path)]
+    status, seconds, counts = R.run("x", py + [str(ok)], {})
+    assert (status, counts) == (0, {"passed": 2}) and seconds > 0
+    status, _s, counts = R.run("y", py + [str(ok), str(bad)], {})
+    assert status == 1 and counts == {"failed": 1, "passed": 2}
