@@ -381,6 +381,10 @@ def test_sandbox_command_binds_only_what_the_kernel_needs(tmp_path):
                                        (str(box.run), "/run/kernel")])
     for path in binds:
         assert not (path == str(S.ROOT) or path.startswith(str(S.ROOT / "solutions")) or path.startswith(str(S.ROOT / "tests")))
+    # the private /tmp is mounted before the read-only binds, so that none of them is hidden by it
+    # (a checkout under /tmp has its .venv there)
+    tmpfs = cmd.index("/tmp", cmd.index("--tmpfs"))
+    assert all(cmd.index(path) > tmpfs for path in grade.Sandbox.readonly_paths())
 
 
 # ==================================================================================================

@@ -312,27 +312,14 @@ def test_chapter_has_at_least_four_autograded_exercises(chapter):
 def _execute_many(notebooks, cwd):
     from nbclient import NotebookClient
 
-    import tempfile
-    import uuid
-
-    from jupyter_client.manager import AsyncKernelManager
-
-    runtime = tempfile.mkdtemp(prefix="course-kernels-")
-
-    def manager():
-        # over local sockets in a private folder, as in the course's JupyterLab (tools/configure_lab.py)
-        return AsyncKernelManager(kernel_name="python3", transport="ipc",
-                                  connection_file=os.path.join(runtime, f"kernel-{uuid.uuid4()}.json"))
+    from kernels import local_kernel_manager
 
     async def run_all():
-        clients = [NotebookClient(nb, km=manager(), timeout=600, allow_errors=True,
+        clients = [NotebookClient(nb, km=local_kernel_manager(asynchronous=True), timeout=600, allow_errors=True,
                                   resources={"metadata": {"path": str(cwd)}}) for nb in notebooks]
         await asyncio.gather(*(c.async_execute() for c in clients))
 
-    try:
-        asyncio.run(run_all())
-    finally:
-        shutil.rmtree(runtime, ignore_errors=True)
+    asyncio.run(run_all())
     return notebooks
 
 

@@ -661,10 +661,11 @@ class Sandbox:
                 cmd += ["--ro-bind", str(path), str(path)]
         for etc in ("ld.so.cache", "ld.so.conf", "ld.so.conf.d", "localtime", "fonts", "mime.types"):
             cmd += ["--ro-bind-try", f"/etc/{etc}", f"/etc/{etc}"]
+        # the private /tmp first: a later bind shows through it (the course may live under /tmp)
+        cmd += ["--dev", "/dev", "--proc", "/proc", "--tmpfs", "/tmp"]
         for path in self.readonly_paths():
             cmd += ["--ro-bind", path, path]
-        cmd += ["--dev", "/dev", "--proc", "/proc", "--tmpfs", "/tmp",
-                "--bind", str(self.work), self.inside_work,
+        cmd += ["--bind", str(self.work), self.inside_work,
                 "--bind", str(self.cache), "/cache",
                 "--bind", str(self.run), self.inside_run,
                 "--chdir", self.inside_work, "--clearenv"]

@@ -57,6 +57,10 @@ def resolve_chapter(spec: str) -> str:
     return matches[0].stem
 
 
+def _path_with(folder: pathlib.Path) -> str:
+    return os.pathsep.join([str(folder)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
+
+
 def commands(tiers, quick=False, chapter=None):
     """``[(tier, argv, extra environment)]`` of the pytest runs."""
     py = [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-q", "-ra"]
@@ -72,9 +76,12 @@ def commands(tiers, quick=False, chapter=None):
             out.append((tier, argv, {}))
         elif tier == "notebooks":
             nbs = [str(p.relative_to(ROOT)) for p in chapter_notebooks(chapter=chapter)]
-            argv = py + ["-n", WORKERS, "--dist", "loadfile", "--nbval-lax", "--nbval-sanitize-with",
-                         "tools/nbval_sanitize.cfg", *nbs]
-            out.append((tier, argv, {}))
+            # kernels over local sockets (tools/pytest_local_kernels.py), with a start-up bound far
+            # above what a loaded machine takes
+            argv = py + ["-p", "pytest_local_kernels", "-n", WORKERS, "--dist", "loadfile", "--nbval-lax",
+                         "--nbval-sanitize-with", "tools/nbval_sanitize.cfg", "--nbval-kernel-startup-timeout",
+                         "300", *nbs]
+            out.append((tier, argv, {"PYTHONPATH": _path_with(ROOT / "tools")}))
         elif tier == "grading":
             env = {"GRADING_CHAPTERS": chapter} if chapter else {}
             out.append((tier, py + ["-m", "grading", "tests/test_grading.py"], env))
