@@ -200,3 +200,21 @@ def test_set_up_commands_install_the_lock():
     lock_rule = re.search(r"^lock:.*\n((?:\t.*\n)+)", makefile, re.M).group(1).replace("\\\n", " ")
     for option in ("--extra test", "--universal", "--fork-strategy fewest", "--python-version 3.10"):
         assert option in header and option in " ".join(lock_rule.split()), option
+
+
+def test_lab_kernels_use_local_sockets(monkeypatch, tmp_path):
+    """tools/configure_lab.py sets KernelManager.transport = "ipc" in the environment's one server
+    configuration file (not in jupyter_server_config.d, which only enables extensions), keeping the
+    file's other settings; the check fails without it."""
+    assert configure_lab.server_config_in_effect(), "run tools/configure_lab.py (make does)"
+    path = configure_lab.server_config_path(str(tmp_path))
+    assert path == tmp_path / "etc" / "jupyter" / "jupyter_server_config.json"
+    assert not configure_lab.server_config_in_effect(str(tmp_path))
+    path.parent.mkdir(parents=True)
+    path.write_text(json.dumps({"ServerApp": {"log_level": "WARN"}}))
+    monkeypatch.setattr(sys, "prefix", str(tmp_path))
+    monkeypatch.setattr(configure_lab, "missing", lambda: [])
+    assert configure_lab.main(["--check"]) == 1
+    configure_lab.apply()
+    assert json.loads(path.read_text()) == {"KernelManager": {"transport": "ipc"}, "ServerApp": {"log_level": "WARN"}}
+    assert configure_lab.main(["--check"]) == 0

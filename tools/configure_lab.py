@@ -18,11 +18,11 @@ Undo with ``jupyter labextension enable @jupyterlab/application-extension:favico
 JupyterLab's Plugin Manager.
 
 And the kernels JupyterLab starts talk to it over local sockets (``KernelManager.transport = "ipc"``,
-in ``etc/jupyter/jupyter_server_config.d/course_lib.json`` of the environment) instead of TCP ports.
+in ``etc/jupyter/jupyter_server_config.json`` of the environment) instead of TCP ports.
 On TCP, any program of any user of the machine can listen to a kernel's output channel, which
 matters on a shared JupyterHub, and ipykernel (7.0 and later) says so in a warning for every kernel
 it starts ("Kernel is running over TCP without encryption"); the sockets live in the user's own
-runtime folder, which nobody else can read, and the warning is gone. Delete that file to go back to TCP.
+runtime folder, which nobody else can read, and the warning is gone. Remove that setting to go back to TCP.
 """
 
 from __future__ import annotations
@@ -39,8 +39,17 @@ SERVER_CONFIG = {"KernelManager": {"transport": "ipc"}}
 
 
 def server_config_path(prefix: str | None = None) -> pathlib.Path:
-    """The environment's server configuration file of the course."""
-    return pathlib.Path(prefix or sys.prefix) / "etc" / "jupyter" / "jupyter_server_config.d" / "course_lib.json"
+    """The environment's server configuration file (Jupyter reads settings only from this one file of
+    the environment; its ``jupyter_server_config.d`` folder only enables extensions)."""
+    return pathlib.Path(prefix or sys.prefix) / "etc" / "jupyter" / "jupyter_server_config.json"
+
+
+def _read_server_config(prefix: str | None = None) -> dict:
+    try:
+        data = json.loads(server_config_path(prefix).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        return {}
+    return data if isinstance(data, dict) else {}
 
 
 def server_config_in_effect(prefix: str | None = None) -> bool:
@@ -49,9 +58,11 @@ def server_config_in_effect(prefix: str | None = None) -> bool:
     if os.name != "posix":
         return True
     try:
-        return json.loads(server_config_path(prefix).read_text(encoding="utf-8")) == SERVER_CONFIG
+        config = _read_server_config(prefix)
     except (OSError, ValueError):
         return False
+    return all(config.get(section, {}).get(key) == value
+               for section, values in SERVER_CONFIG.items() for key, value in values.items())
 
 
 def disabled_plugins() -> dict:
@@ -76,8 +87,14 @@ def apply() -> None:
     write the server configuration (kernels over local sockets)."""
     if os.name == "posix":
         path = server_config_path()
+        config = _read_server_config()  # other settings of the file are kept
+        for section, values in SERVER_CONFIG.items():
+            config.setdefault(section, {}).update(values)
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps(SERVER_CONFIG, indent=1) + "\n", encoding="utf-8")
+        path.write_text(json.dumps(config, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+        old = path.parent / "jupyter_server_config.d" / "course_lib.json"  # where an earlier version wrote it
+        if old.exists():
+            old.unlink()
     for name in missing():
         cmd = [sys.executable, "-m", "jupyterlab.labextensions", "disable", "--level=sys_prefix", name]
         done = subprocess.run(cmd, capture_output=True, text=True)
