@@ -99,12 +99,17 @@ def run(tier, argv, extra_env):
     print(f"\n=== {tier}: {' '.join(a if ' ' not in a else repr(a) for a in argv[1:])}", flush=True)
     env = {**os.environ, **extra_env}
     start = time.monotonic()
-    proc = subprocess.Popen(argv, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            bufsize=1)
+    proc = subprocess.Popen(argv, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    tail = b""
+    while True:  # passed on as it comes (pytest's progress dots have no newline until a line is full)
+        chunk = os.read(proc.stdout.fileno(), 65536)
+        if not chunk:
+            break
+        sys.stdout.buffer.write(chunk)
+        sys.stdout.buffer.flush()
+        tail = (tail + chunk)[-20000:]
     last = ""
-    for line in proc.stdout:
-        sys.stdout.write(line)
-        sys.stdout.flush()
+    for line in tail.decode("utf-8", "replace").splitlines():
         if SUMMARY.search(line) and (" in " in line or line.startswith("=")):
             last = line
     status = proc.wait()
