@@ -17,6 +17,7 @@ from matplotlib.backend_bases import MouseEvent
 
 from course_lib import Q, bezier, bspline, fmt, nurbs, plotting, rational
 from course_lib import widgets as W
+from course_lib.widgets import base, basis, png
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 MAKERS = {
@@ -236,38 +237,38 @@ def test_png_frames_decode_to_the_same_pixels(channels, level, compress, monkeyp
 
     from PIL import Image
 
-    monkeypatch.setattr(W, "_DEFLATE", compress)
+    monkeypatch.setattr(png, "_DEFLATE", compress)
     rng = np.random.default_rng(5)
     pixels = rng.integers(0, 256, size=(7, 11, channels), dtype=np.uint8)
     pixels[2:5, 3:9] = 255  # a flat patch, as in the figures
-    decoded = np.asarray(Image.open(io.BytesIO(W._png(pixels, level))))
+    decoded = np.asarray(Image.open(io.BytesIO(png.encode_png(pixels, level))))
     assert decoded.shape == pixels.shape and np.array_equal(decoded, pixels)
     if channels == 4:  # and an explorer's frame, which is mostly flat
         e = W.derivative_explorer()
         e.canvas.draw()
         frame = np.asarray(e.canvas.get_renderer().buffer_rgba())
-        assert np.array_equal(np.asarray(Image.open(io.BytesIO(W._png(frame, level)))), frame)
+        assert np.array_equal(np.asarray(Image.open(io.BytesIO(png.encode_png(frame, level)))), frame)
 
 
 def test_frames_use_isal_when_it_is_installed(monkeypatch):
     pytest.importorskip("isal")
     from isal.isal_zlib import compress
 
-    monkeypatch.setattr(W, "_DEFLATE", None)
-    assert W._deflate() is compress
+    monkeypatch.setattr(png, "_DEFLATE", None)
+    assert png.deflate_function() is compress
 
 
 @pytest.mark.parametrize("level", [-1, 4, 1.0, True, "1"])
 def test_png_rejects_a_level_outside_0_to_3(level):
     with pytest.raises(ValueError, match="integer from 0 to 3; got"):
-        W._png(np.zeros((2, 2, 3), dtype=np.uint8), level)
+        png.encode_png(np.zeros((2, 2, 3), dtype=np.uint8), level)
 
 
 @pytest.mark.parametrize("bad", [np.zeros((2, 2, 3), dtype=float), np.zeros((2, 2), dtype=np.uint8),
                                  np.zeros((2, 2, 2), dtype=np.uint8), np.zeros((0, 2, 3), dtype=np.uint8)])
 def test_png_rejects_what_is_not_an_rgb_or_rgba_image(bad):
     with pytest.raises(ValueError, match="non-empty uint8 array of shape"):
-        W._png(bad)
+        png.encode_png(bad)
 
 
 def test_canvas_frames_are_the_full_figure_or_its_changed_pixels(monkeypatch):
@@ -369,7 +370,7 @@ def test_a_move_that_stays_on_the_snapped_point_draws_nothing(monkeypatch):
     e.canvas.draw()
     pushed = []
     monkeypatch.setattr(e, "_push_frame", lambda: pushed.append(e.points.copy()))
-    monkeypatch.setattr(W, "MIN_FRAME_S", 0.0)
+    monkeypatch.setattr(base, "MIN_FRAME_S", 0.0)
     x, y = e.ax.transData.transform(np.asarray(e.points, dtype=float)[1])
     step = e.ax.transData.transform((float(e._snap), 0))[0] - e.ax.transData.transform((0, 0))[0]
     assert step > 8, "the grid step should be several pixels wide"
@@ -629,13 +630,13 @@ def test_basis_values_support_and_knot_editing():
     ((1, 1), None, []),
 ])
 def test_shading_bands_cut_support_and_domain(support, domain, bands):
-    assert W._shading_bands(support, domain) == bands
+    assert basis.shading_bands(support, domain) == bands
 
 
 @pytest.mark.parametrize("support, domain, what", [((3, 2), (0, 1), "support"), ((0, 1), (5, 4), "domain")])
 def test_shading_bands_reject_reversed_intervals(support, domain, what):
     with pytest.raises(ValueError, match=f"x0 <= x1; got the {what}"):
-        W._shading_bands(support, domain)
+        basis.shading_bands(support, domain)
 
 
 def test_basis_shading_looks_like_translucent_bands():

@@ -1,0 +1,100 @@
+r"""Interactive explorers: sliders, play buttons and draggable control points on live figures.
+
+Nine explorers, one per construction of the course; each function returns an explorer object that
+displays as a widget when it is the last expression of a notebook cell:
+
+========================================  ====================================================
+:func:`casteljau_explorer`                de Casteljau construction at t (also outside [0, 1])
+:func:`subdivision_explorer`              splitting at τ, repeated subdivision
+:func:`elevation_explorer`                repeated degree elevation
+:func:`derivative_explorer`               tangent vector, hodograph, curvature comb
+:func:`weights_explorer`                  weights of a rational Bézier curve, conic type
+:func:`basis_explorer`                    B-spline basis functions of an editable knot vector
+:func:`deboor_explorer`                   de Boor triangle and its table of alphas
+:func:`knot_insertion_explorer`           Boehm knot insertion, old and new polygons
+:func:`nurbs_explorer`                    weights of the NURBS circle
+========================================  ====================================================
+
+How they are built. Every explorer draws on one matplotlib figure shown by the ipympl canvas widget
+(the figure is created once, outside pyplot, so the explorers work whatever ``%matplotlib`` backend
+is active, also when a notebook runs without a browser). A change of a control calls the explorer's
+:meth:`Explorer.update`, which validates the change, recomputes with the pure functions of
+:mod:`course_lib` (the explorers contain no mathematics of their own) and updates the existing
+artists in place (``set_data``, ``set_offsets``, ``set_segments``, ``set_text``) before asking the
+canvas to redraw. Control points (and knots) can be dragged with the mouse; a *snap* box, on by
+default for exact input, rounds dragged coordinates to a dyadic grid so that the results stay exact.
+Values are printed exactly (``course_lib.fmt``) when the input is exact and as decimals otherwise.
+Parameters (t, τ, a knot to insert) given as floats are read as the decimals they show, like slider
+values (0.3 is 3/10), so exact control points give exact readouts; float control points give floats.
+
+Every explorer has a Reset button and exposes its state: ``explorer.state()`` (a dict), the state
+entries as attributes (``explorer.points``, ``explorer.t``, ...), ``explorer.fig``,
+``explorer.artists`` and ``explorer.controls``.
+
+Layout of the package: :mod:`~course_lib.widgets.base` (the base class :class:`Explorer`, and
+:class:`~course_lib.widgets.base.PointsExplorer` with the dragging of control points),
+:mod:`~course_lib.widgets.canvas` (the ipympl canvas), :mod:`~course_lib.widgets.png` (its frame
+encoder), :mod:`~course_lib.widgets.markup` (HTML of the readouts), :mod:`~course_lib.widgets.values`
+(state values and :func:`parse_knots`), :mod:`~course_lib.widgets.data` (the texts' default data),
+:mod:`~course_lib.widgets.splines` (shared by the de Boor and knot insertion explorers) and one
+module per explorer. Everything public is importable from ``course_lib.widgets``; the tuning
+constants (``MIN_FRAME_S``, ``READOUT_S``, ``PICK_RADIUS``) are read where they are defined, in
+:mod:`~course_lib.widgets.base`.
+"""
+
+from __future__ import annotations
+
+from . import basis, png
+from .base import (
+    CURVE_SAMPLES as CURVE_SAMPLES,
+    MIN_FRAME_S as MIN_FRAME_S,
+    PICK_RADIUS as PICK_RADIUS,
+    READOUT_S as READOUT_S,
+    Explorer,
+    live_explorers,
+)
+from .basis import (
+    DOMAIN_ALPHA as DOMAIN_ALPHA,
+    SUPPORT_ALPHA as SUPPORT_ALPHA,
+    BasisExplorer as BasisExplorer,
+    basis_explorer,
+)
+from .casteljau import CasteljauExplorer as CasteljauExplorer, casteljau_explorer
+from .data import (
+    BENITEZ_CUBIC as BENITEZ_CUBIC,
+    BENSID_2_2 as BENSID_2_2,
+    BENSID_2_3 as BENSID_2_3,
+    BENSID_3_2 as BENSID_3_2,
+    BENSID_4_1_KNOTS as BENSID_4_1_KNOTS,
+    BENSID_5_1 as BENSID_5_1,
+    BENSID_5_4 as BENSID_5_4,
+    BENSID_6_2 as BENSID_6_2,
+)
+from .deboor import DeBoorExplorer as DeBoorExplorer, deboor_explorer
+from .derivative import DerivativeExplorer as DerivativeExplorer, derivative_explorer
+from .elevation import ElevationExplorer as ElevationExplorer, elevation_explorer
+from .knot_insertion import KnotInsertionExplorer as KnotInsertionExplorer, knot_insertion_explorer
+from .nurbs_circle import NurbsExplorer as NurbsExplorer, nurbs_explorer
+from .subdivision import SubdivisionExplorer as SubdivisionExplorer, subdivision_explorer
+from .values import parse_knots
+from .weights import WeightsExplorer as WeightsExplorer, weights_explorer
+
+__all__ = [
+    "Explorer",
+    "casteljau_explorer",
+    "subdivision_explorer",
+    "elevation_explorer",
+    "derivative_explorer",
+    "weights_explorer",
+    "basis_explorer",
+    "deboor_explorer",
+    "knot_insertion_explorer",
+    "nurbs_explorer",
+    "live_explorers",
+    "parse_knots",
+]
+
+# Names of the single-module layout, kept for the tests and benchmarks that use them.
+_png = png.encode_png
+_deflate = png.deflate_function
+_shading_bands = basis.shading_bands
