@@ -11,12 +11,30 @@ import sympy
 from sympy import binomial, factorial
 
 from .. import bernstein as bern, bezier as bez
-from .common import DEFAULT_DEGREES, ZERO, as_degrees, as_expr, as_function, bernstein_expr, bernstein_symbol, degree_scope, i, n, pexpand, point_symbols, sym_j, sym_k, sym_z, t
+from .common import (
+    DEFAULT_DEGREES,
+    ZERO,
+    as_degrees,
+    as_expr,
+    as_function,
+    bernstein_expr,
+    bernstein_symbol,
+    degree_scope,
+    i,
+    n,
+    pexpand,
+    point_symbols,
+    sym_j,
+    sym_k,
+    sym_z,
+    t,
+)
 from .core import Derivation, cancel_bases, conjunction, eq, stage_bases
 
 
 def bernstein_recurrence(claimed=None):
-    r"""Derivation of :math:`B_i^n(t) = (1-t)B_i^{n-1}(t) + tB_{i-1}^{n-1}(t)` for symbolic n and i.
+    r"""Derivation of :math:`B_i^n(t) = (1-t)B_i^{n-1}(t) + tB_{i-1}^{n-1}(t)` for symbolic n and
+    i.
 
     Dividing the right-hand side by :math:`t^i(1-t)^{n-i}` leaves
     :math:`\binom{n-1}{i} + \binom{n-1}{i-1}`, which ``combsimp`` turns into :math:`\binom{n}{i}`
@@ -45,7 +63,8 @@ def bernstein_recurrence(claimed=None):
     >>> d = bernstein_recurrence()
     >>> d.verify(), d.scope
     (True, 'general n')
-    >>> bernstein_recurrence((1 - t) * bernstein_expr(i, n - 1) + t * bernstein_expr(i + 1, n - 1)).verify()
+    >>> wrong = (1 - t) * bernstein_expr(i, n - 1) + t * bernstein_expr(i + 1, n - 1)
+    >>> bernstein_recurrence(wrong).verify()
     False
     """
     default = (1 - t) * bernstein_expr(i, n - 1) + t * bernstein_expr(i - 1, n - 1)
@@ -61,8 +80,14 @@ def bernstein_recurrence(claimed=None):
         ("Definition (1.1)", eq(bernstein_symbol(i, n), lhs)),
         ("Right-hand side under test", rhs),
         ("Right-hand side divided by $t^i(1-t)^{n-i}$", reduced),
-        ("Pascal's rule by combsimp: $(\\binom{n-1}{i} + \\binom{n-1}{i-1})/\\binom{n}{i}$", sympy.combsimp(pascal_ratio)),
-        ("End cases i = 0 and i = n: $(1-t)B_0^{n-1} - B_0^n$ and $tB_{n-1}^{n-1} - B_n^n$", sympy.Tuple(end0, endn)),
+        (
+            "Pascal's rule by combsimp: $(\\binom{n-1}{i} + \\binom{n-1}{i-1})/\\binom{n}{i}$",
+            sympy.combsimp(pascal_ratio),
+        ),
+        (
+            "End cases i = 0 and i = n: $(1-t)B_0^{n-1} - B_0^n$ and $tB_{n-1}^{n-1} - B_n^n$",
+            sympy.Tuple(end0, endn),
+        ),
     ]
     check = conjunction(eq(main), eq(end0), eq(endn))
     return Derivation(
@@ -125,7 +150,10 @@ def bernstein_partition_of_unity(claimed=1, degrees=DEFAULT_DEGREES):
         ("Substitute $z = t/(1-t)$", general),
         ("Combine the powers", combined),
         ("Cancel the base", stage_bases(combined)),
-        (f"Explicit sums for {degree_scope(degrees)}", sympy.Tuple(*[sympy.expand(e) for e in explicit])),
+        (
+            f"Explicit sums for {degree_scope(degrees)}",
+            sympy.Tuple(*[sympy.expand(e) for e in explicit]),
+        ),
     ]
     check = conjunction(eq(general, claimed), [eq(e, claimed) for e in explicit])
     return Derivation(
@@ -135,15 +163,19 @@ def bernstein_partition_of_unity(claimed=1, degrees=DEFAULT_DEGREES):
         check,
         "general n",
         (
-            "sympy.summation returns the binomial theorem with the side condition |z| <= 1, an artefact of "
-            "its method for sums with a symbolic bound; with z = t/(1-t) it covers 0 <= t <= 1/2, and for "
-            "each n the difference is a polynomial in t vanishing on an interval, hence identically zero.",
+            "sympy.summation returns the binomial theorem "
+            "with the side condition |z| <= 1, an artefact of "
+            "its method for sums with a symbolic bound; "
+            "with z = t/(1-t) it covers 0 <= t <= 1/2, and for "
+            "each n the difference is a polynomial in "
+            "t vanishing on an interval, hence identically zero.",
         ),
     )
 
 
 def bernstein_nonnegativity(claimed=None):
-    r"""Derivation of :math:`B_i^n(t) \ge 0` on [0, 1] for symbolic n and i, by sympy's assumptions.
+    r"""Derivation of :math:`B_i^n(t) \ge 0` on [0, 1] for symbolic n and i, by sympy's
+    assumptions.
 
     On [0, 1] both :math:`a = t` and :math:`b = 1 - t` are non-negative. With :math:`n = i + k`
     (k a non-negative integer), :math:`B_i^n = \binom{i+k}{i} a^i b^k` is a product of
@@ -179,7 +211,9 @@ def bernstein_nonnegativity(claimed=None):
     b = sympy.Symbol("b", nonnegative=True)
     in_ab = expr.subs(n, i + sym_k).subs(1 - t, b).subs(t, a)
     factors = sympy.Mul.make_args(in_ab)
-    signs = sympy.Tuple(*[sympy.Tuple(f, sympy.true if f.is_nonnegative else sympy.false) for f in factors])
+    signs = sympy.Tuple(
+        *[sympy.Tuple(f, sympy.true if f.is_nonnegative else sympy.false) for f in factors]
+    )
     steps = [
         ("Function under test", expr),
         ("With $a = t \\ge 0$, $b = 1 - t \\ge 0$ on [0, 1] and $n = i + k$", in_ab),
@@ -224,10 +258,15 @@ def bernstein_symmetry(claimed=None):
     steps = [
         ("Substitute $t \\mapsto 1 - t$ in $B_i^n$", eq(bernstein_symbol(i, n, 1 - t), lhs)),
         ("Right-hand side under test", rhs),
-        ("Binomial symmetry by combsimp: $\\binom{n}{n-i}/\\binom{n}{i}$", sympy.combsimp(binomial(n, n - i) / binomial(n, i))),
+        (
+            "Binomial symmetry by combsimp: $\\binom{n}{n-i}/\\binom{n}{i}$",
+            sympy.combsimp(binomial(n, n - i) / binomial(n, i)),
+        ),
     ]
     check = eq((lhs - rhs) / (t ** (n - i) * (1 - t) ** i))
-    return Derivation("Symmetry of the Bernstein polynomials", "Bensid §1.2.4", steps, check, "general n")
+    return Derivation(
+        "Symmetry of the Bernstein polynomials", "Bensid §1.2.4", steps, check, "general n"
+    )
 
 
 def _derivative_steps(claimed, order, default, title, source, label):
@@ -242,11 +281,19 @@ def _derivative_steps(claimed, order, default, title, source, label):
         (label, rhs),
     ]
     check = eq((d - rhs) / (t**i * (1 - t) ** (n - i)))
-    return Derivation(title, source, steps, check, "general n", ("(1.2) and (1.3) divide by t(1 - t): they hold for 0 < t < 1.",) if order else ())
+    return Derivation(
+        title,
+        source,
+        steps,
+        check,
+        "general n",
+        ("(1.2) and (1.3) divide by t(1 - t): they hold for 0 < t < 1.",) if order else (),
+    )
 
 
 def bernstein_derivative_ratio(claimed=None):
-    r"""Derivation of Bensid (1.2): :math:`B_i^{n\prime}(t) = \frac{i - nt}{t(1-t)} B_i^n(t)`, symbolic n, i.
+    r"""Derivation of Bensid (1.2): :math:`B_i^{n\prime}(t) = \frac{i - nt}{t(1-t)} B_i^n(t)`,
+    symbolic n, i.
 
     Differentiate the product :math:`\binom{n}{i}t^i(1-t)^{n-i}` and divide by :math:`B_i^n`:
     :math:`i/t - (n-i)/(1-t) = (i - nt)/(t(1-t))`.
@@ -276,7 +323,14 @@ def bernstein_derivative_ratio(claimed=None):
     False
     """
     default = (i - n * t) / (t * (1 - t)) * bernstein_expr(i, n)
-    return _derivative_steps(claimed, 1, default, "First derivative of $B_i^n$, form (1.2)", "Bensid théorème 1.1 (1.2)", "Formula (1.2)")
+    return _derivative_steps(
+        claimed,
+        1,
+        default,
+        "First derivative of $B_i^n$, form (1.2)",
+        "Bensid théorème 1.1 (1.2)",
+        "Formula (1.2)",
+    )
 
 
 def bernstein_second_derivative(claimed=None):
@@ -308,8 +362,19 @@ def bernstein_second_derivative(claimed=None):
     >>> bernstein_second_derivative().verify()
     True
     """
-    default = (i * (i - 1) - 2 * i * (n - 1) * t + n * (n - 1) * t**2) / (t**2 * (1 - t) ** 2) * bernstein_expr(i, n)
-    return _derivative_steps(claimed, 2, default, "Second derivative of $B_i^n$, form (1.3)", "Bensid théorème 1.1 (1.3)", "Formula (1.3)")
+    default = (
+        (i * (i - 1) - 2 * i * (n - 1) * t + n * (n - 1) * t**2)
+        / (t**2 * (1 - t) ** 2)
+        * bernstein_expr(i, n)
+    )
+    return _derivative_steps(
+        claimed,
+        2,
+        default,
+        "Second derivative of $B_i^n$, form (1.3)",
+        "Bensid théorème 1.1 (1.3)",
+        "Formula (1.3)",
+    )
 
 
 def bernstein_derivative_difference(claimed=None):
@@ -340,16 +405,30 @@ def bernstein_derivative_difference(claimed=None):
     --------
     >>> bernstein_derivative_difference().verify()
     True
-    >>> bernstein_derivative_difference(n * (bernstein_expr(i - 1, n - 1) + bernstein_expr(i, n - 1))).verify()
+    >>> wrong = n * (bernstein_expr(i - 1, n - 1) + bernstein_expr(i, n - 1))
+    >>> bernstein_derivative_difference(wrong).verify()
     False
     """
     default = n * (bernstein_expr(i - 1, n - 1) - bernstein_expr(i, n - 1))
-    d = _derivative_steps(claimed, 1, default, "First derivative of $B_i^n$, form (1.4)", "Bensid théorème 1.1 (1.4)", "Formula (1.4)")
+    d = _derivative_steps(
+        claimed,
+        1,
+        default,
+        "First derivative of $B_i^n$, form (1.4)",
+        "Bensid théorème 1.1 (1.4)",
+        "Formula (1.4)",
+    )
     coeffs = sympy.Tuple(
         sympy.combsimp(i * binomial(n, i) / (n * binomial(n - 1, i - 1))),
         sympy.combsimp((n - i) * binomial(n, i) / (n * binomial(n - 1, i))),
     )
-    steps = list(d.steps) + [("Coefficient ratios $i\\binom{n}{i}/(n\\binom{n-1}{i-1})$ and $(n-i)\\binom{n}{i}/(n\\binom{n-1}{i})$", coeffs)]
+    steps = list(d.steps) + [
+        (
+            "Coefficient ratios $i\\binom{n}{i}/(n\\binom{n-1}{i-1})$ "
+            "and $(n-i)\\binom{n}{i}/(n\\binom{n-1}{i})$",
+            coeffs,
+        )
+    ]
     return Derivation(d.title, d.source, steps, d.check, d.scope)
 
 
@@ -408,20 +487,43 @@ def bernstein_maximum(at=None):
         ("$B''/B$ (from (1.3))", ratio2),
         ("$B''/B$ at the claimed point", at_point),
         ("Value at the claimed point", value),
-        ("End cases: $B_0^{n\\prime}$ with $b = 1 - t \\ge 0$ and $B_n^{n\\prime}$ with $a = t \\ge 0$", sympy.Tuple(end0, endn)),
+        (
+            "End cases: $B_0^{n\\prime}$ with $b = 1 "
+            "- t \\ge 0$ and $B_n^{n\\prime}$ with $a = t \\ge 0$",
+            sympy.Tuple(end0, endn),
+        ),
     ]
-    check = conjunction(eq(d1_at / (point ** (k - 1) * (1 - point) ** (m - 1))), sympy.Lt(at_point, 0), sympy.Gt(value, 0), sympy.Le(end0, 0), sympy.Ge(endn, 0))
-    notes = ("On (0, 1) B > 0, so by (1.2) the only critical point is t = k/n; with B'' < 0 there it is the maximum.",)
-    return Derivation("Maximum of $B_k^n$ at $t = k/n$", "Benítez §5.4; Bensid théorème 1.1", steps, check, "general n", notes)
+    check = conjunction(
+        eq(d1_at / (point ** (k - 1) * (1 - point) ** (m - 1))),
+        sympy.Lt(at_point, 0),
+        sympy.Gt(value, 0),
+        sympy.Le(end0, 0),
+        sympy.Ge(endn, 0),
+    )
+    notes = (
+        "On (0, 1) B > 0, so by (1.2) the only critical "
+        "point is t = k/n; with B'' < 0 there it is the maximum.",
+    )
+    return Derivation(
+        "Maximum of $B_k^n$ at $t = k/n$",
+        "Benítez §5.4; Bensid théorème 1.1",
+        steps,
+        check,
+        "general n",
+        notes,
+    )
 
 
 def bernstein_integral(claimed=None):
-    r"""Derivation of :math:`\int_0^1 B_i^n(t)\,dt = \frac{1}{n+1}` for symbolic n and i (Beta function).
+    r"""Derivation of :math:`\int_0^1 B_i^n(t)\,dt = \frac{1}{n+1}` for symbolic n and i (Beta
+    function).
 
     With :math:`I(i, k) = \int_0^1 t^i (1-t)^k dt`: the derivative of :math:`t^{i+1}(1-t)^k`
-    (which vanishes at 0 and 1 for k >= 1) gives :math:`(i+1)I(i,k) = kI(i+1,k-1)`; the Beta function
+    (which vanishes at 0 and 1 for k >= 1) gives :math:`(i+1)I(i,k) = kI(i+1,k-1)`; the Beta
+    function
     :math:`B(i+1,k+1) = \frac{i!\,k!}{(i+k+1)!}` satisfies this recurrence and the start
-    :math:`I(i+k, 0) = \frac{1}{i+k+1}` (``combsimp``), so :math:`I(i,k) = B(i+1,k+1)` by induction on
+    :math:`I(i+k, 0) = \frac{1}{i+k+1}` (``combsimp``), so :math:`I(i,k) = B(i+1,k+1)` by induction
+    on
     k, and :math:`\binom{n}{i}B(i+1, n-i+1) = \frac{1}{n+1}`.
 
     Notes §2.13 (integrating Bernstein polynomials).
@@ -466,7 +568,10 @@ def bernstein_integral(claimed=None):
     steps = [
         ("Derivative of $t^{i+1}(1-t)^k$", eq(dg, parts)),
         ("It vanishes at t = 0 and t = 1 (k >= 1), so $(i+1)I(i,k) = kI(i+1,k-1)$", boundary),
-        ("Closed form $F(i,k) = i!k!/(i+k+1)!$ in the recurrence: $(i+1)F(i,k) - kF(i+1,k-1)$", sympy.combsimp(recurrence)),
+        (
+            "Closed form $F(i,k) = i!k!/(i+k+1)!$ in the recurrence: $(i+1)F(i,k) - kF(i+1,k-1)$",
+            sympy.combsimp(recurrence),
+        ),
         ("Start of the induction, $\\int_0^1 t^j dt$", start),
         ("Beta function", eq(beta, sympy.gammasimp(beta.rewrite(sympy.gamma)))),
         ("$\\int_0^1 B_i^n = \\binom{n}{i}F(i, n-i)$ by combsimp", sympy.combsimp(final)),
@@ -480,7 +585,9 @@ def bernstein_integral(claimed=None):
         eq(sympy.gammasimp(beta.rewrite(sympy.gamma)) - F(ii, sym_k)),
         eq(final - value),
     )
-    return Derivation("Integral of a Bernstein polynomial", "Notes §2.13", steps, check, "general n")
+    return Derivation(
+        "Integral of a Bernstein polynomial", "Notes §2.13", steps, check, "general n"
+    )
 
 
 def casteljau_matrix_power(degrees=DEFAULT_DEGREES):
@@ -542,21 +649,40 @@ def casteljau_matrix_power(degrees=DEFAULT_DEGREES):
             eq(curve - lib_point),
         ]
         if d == min(max(degrees), 3) or (d == degrees[0] and not shown):
-            shown = {"d": d, "C": C, "L": L, "power": power.applyfunc(sympy.factor), "series": series, "curve": sympy.collect(sympy.expand(curve), P)}
+            shown = {
+                "d": d,
+                "C": C,
+                "L": L,
+                "power": power.applyfunc(sympy.factor),
+                "series": series,
+                "curve": sympy.collect(sympy.expand(curve), P),
+            }
     d = shown["d"]
     steps = [
         (f"$C(t) = tL + (1-t)I$ for n = {d}", shown["C"]),
         (f"$L$ for n = {d}", shown["L"]),
-        ("$tL$ and $(1-t)I$ commute, so $(tL + (1-t)I)^n = \\sum_k \\binom{n}{k} t^k(1-t)^{n-k}L^k$", sympy.Symbol("[tL,(1-t)I] = 0")),
+        (
+            "$tL$ and $(1-t)I$ commute, so $(tL + (1-t)I)^n "
+            "= \\sum_k \\binom{n}{k} t^k(1-t)^{n-k}L^k$",
+            sympy.Symbol("[tL,(1-t)I] = 0"),
+        ),
         (f"$C(t)^{d}$", shown["power"]),
         (f"$\\sum_k B_k^{d}(t) L^k$", shown["series"]),
         (f"First column of $P\\,C(t)^{d}$ (the de Casteljau point)", shown["curve"]),
     ]
     notes = (
-        "Benítez §4 says 'la primera fila de PL^k es p_k'; it is the first column of PL^k (P has one column per "
+        "Benítez §4 says 'la primera fila de PL^k es "
+        "p_k'; it is the first column of PL^k (P has one column per "
         "point, so its first row holds first coordinates).",
     )
-    return Derivation("Matrix form of de Casteljau: $C(t)^n = \\sum_k B_k^n(t)L^k$", "Benítez §4", steps, conjunction(conditions), degree_scope(degrees), notes)
+    return Derivation(
+        "Matrix form of de Casteljau: $C(t)^n = \\sum_k B_k^n(t)L^k$",
+        "Benítez §4",
+        steps,
+        conjunction(conditions),
+        degree_scope(degrees),
+        notes,
+    )
 
 
 BENSID_CUBIC_M = ((1, -3, 3, 1), (0, 3, -6, 3), (0, 0, 3, -3), (0, 0, 0, 1))
@@ -605,21 +731,46 @@ def power_basis_matrix(matrix=None, degrees=DEFAULT_DEGREES):
             raise ValueError(f"matrix({d}) must have shape ({d + 1}, {d + 1}); got {M.shape}.")
         T = sympy.Matrix([t**j for j in range(d + 1)])
         rows = M * T
-        formula = sympy.Matrix(d + 1, d + 1, lambda r, c: (-1) ** (c - r) * math.comb(d, c) * math.comb(c, r))
-        conditions.append(eq(sympy.Matrix([sympy.expand(rows[r] - bernstein_expr(r, d)) for r in range(d + 1)]), sympy.zeros(d + 1, 1)))
+        formula = sympy.Matrix(
+            d + 1, d + 1, lambda r, c: (-1) ** (c - r) * math.comb(d, c) * math.comb(c, r)
+        )
+        conditions.append(
+            eq(
+                sympy.Matrix([sympy.expand(rows[r] - bernstein_expr(r, d)) for r in range(d + 1)]),
+                sympy.zeros(d + 1, 1),
+            )
+        )
         conditions.append(eq(M - formula, sympy.zeros(d + 1, d + 1)))
-    M3 = sympy.Matrix(3 + 1, 3 + 1, lambda r, c: (-1) ** (c - r) * math.comb(3, c) * math.comb(c, r))
+    M3 = sympy.Matrix(
+        3 + 1, 3 + 1, lambda r, c: (-1) ** (c - r) * math.comb(3, c) * math.comb(c, r)
+    )
     printed = sympy.Matrix(BENSID_CUBIC_M)
     conditions.append(sympy.Ne(printed[0, 3], M3[0, 3]))
     steps = [
         ("$m_{ij} = (-1)^{j-i}\\binom{n}{j}\\binom{j}{i}$ for n = 3", M3),
-        ("Row 0 times $[1, t, t^2, t^3]^T$ is $(1-t)^3$", sympy.factor((M3 * sympy.Matrix([1, t, t**2, t**3]))[0])),
+        (
+            "Row 0 times $[1, t, t^2, t^3]^T$ is $(1-t)^3$",
+            sympy.factor((M3 * sympy.Matrix([1, t, t**2, t**3]))[0]),
+        ),
         ("Matrix printed by Bensid for n = 3", printed),
         ("Printed minus computed", printed - M3),
-        ("Row 0 of the printed matrix gives", sympy.factor((printed * sympy.Matrix([1, t, t**2, t**3]))[0])),
+        (
+            "Row 0 of the printed matrix gives",
+            sympy.factor((printed * sympy.Matrix([1, t, t**2, t**3]))[0]),
+        ),
     ]
-    notes = ("Bensid §2.3 prints m_03 = 1 in the cubic matrix; the definition and (1-t)^3 = 1 - 3t + 3t^2 - t^3 give -1.",)
-    return Derivation("Power-basis matrix $M$", "Bensid §2.3", steps, conjunction(conditions), degree_scope(degrees), notes)
+    notes = (
+        "Bensid §2.3 prints m_03 = 1 in the cubic matrix; "
+        "the definition and (1-t)^3 = 1 - 3t + 3t^2 - t^3 give -1.",
+    )
+    return Derivation(
+        "Power-basis matrix $M$",
+        "Bensid §2.3",
+        steps,
+        conjunction(conditions),
+        degree_scope(degrees),
+        notes,
+    )
 
 
 #: The derivations of this topic, in the order of the course.

@@ -32,9 +32,9 @@ ONE = sympy.Integer(1)
 DEFAULT_DEGREES = range(1, 9)
 
 
-
 def bernstein_expr(i, n, x=None):
-    r"""The Bernstein polynomial :math:`B_i^n(x) = \binom{n}{i} x^i (1-x)^{n-i}` as a sympy expression.
+    r"""The Bernstein polynomial :math:`B_i^n(x) = \binom{n}{i} x^i (1-x)^{n-i}` as a sympy
+    expression.
 
     Symbolic ``i`` and ``n`` are allowed (the general-n derivations use them); for integers the
     polynomial is 0 when ``i`` is outside ``0..n`` (Bensid (1.1)).
@@ -67,8 +67,13 @@ def bernstein_expr(i, n, x=None):
     x = t if x is None else sympy.sympify(x)
     for name, v in (("i", i), ("n", n)):
         if isinstance(v, bool) or not isinstance(v, (int, np.integer, sympy.Expr)):
-            raise TypeError(f"{name} must be an integer or a sympy expression; got {v!r} ({type(v).__name__}).")
-    i, n = sympy.sympify(int(i) if isinstance(i, np.integer) else i), sympy.sympify(int(n) if isinstance(n, np.integer) else n)
+            raise TypeError(
+                f"{name} must be an integer or a sympy expression; got {v!r} ({type(v).__name__})."
+            )
+    i, n = (
+        sympy.sympify(int(i) if isinstance(i, np.integer) else i),
+        sympy.sympify(int(n) if isinstance(n, np.integer) else n),
+    )
     if i.is_Integer and n.is_Integer and not 0 <= i <= n:
         return ZERO
     return binomial(n, i) * x**i * (1 - x) ** (n - i)
@@ -81,10 +86,13 @@ def bernstein_symbol(i, n, x=None):
 
 
 def as_degrees(degrees, name="degrees", minimum=1):
-    """Validate a range of degrees (integers >= minimum, via course_lib._validate.as_count); returns a
+    """Validate a range of degrees (integers >= minimum, via course_lib._validate.as_count);
+    returns a
     sorted tuple of ints."""
     if isinstance(degrees, (str, bytes)) or not hasattr(degrees, "__iter__"):
-        raise TypeError(f"{name} must be an iterable of integers; got {degrees!r} ({type(degrees).__name__}).")
+        raise TypeError(
+            f"{name} must be an iterable of integers; got {degrees!r} ({type(degrees).__name__})."
+        )
     out = sorted({as_count(v, name, minimum=minimum) for v in degrees})
     if not out:
         raise ValueError(f"{name} must contain at least one degree; got an empty sequence.")
@@ -105,7 +113,9 @@ def point_symbols(name: str, count: int, start: int = 0):
 
 def as_function(f, name):
     if f is not None and not callable(f):
-        raise TypeError(f"{name} must be a function (or None for the default); got {f!r} ({type(f).__name__}).")
+        raise TypeError(
+            f"{name} must be a function (or None for the default); got {f!r} ({type(f).__name__})."
+        )
     return f
 
 
@@ -113,7 +123,9 @@ def as_expr(value, name):
     try:
         return sympy.sympify(value)
     except (sympy.SympifyError, TypeError):
-        raise TypeError(f"{name} must be a sympy expression; got {value!r} ({type(value).__name__}).") from None
+        raise TypeError(
+            f"{name} must be a sympy expression; got {value!r} ({type(value).__name__})."
+        ) from None
 
 
 def bernstein_sum(coeffs, deg, x=None):
@@ -133,10 +145,10 @@ def pexpand(e):
     return sympy.expand(sympy.powsimp(sympy.expand(e), combine="exp"))
 
 
-
 @lru_cache(maxsize=None)
 def bernstein_poly(k: int, d: int, gens: tuple = (t,), arg=None):
-    """:math:`B_k^d(arg)` as a Poly in ``gens`` (zero outside 0..d); ``arg`` defaults to ``gens[0]``.
+    """:math:`B_k^d(arg)` as a Poly in ``gens`` (zero outside 0..d); ``arg`` defaults to
+    ``gens[0]``.
 
     Built with Poly arithmetic (binomial times powers of ``arg`` and ``1 - arg``)."""
     X = sympy.Poly(gens[0] if arg is None else arg, *gens)
@@ -161,7 +173,9 @@ def linear_coefficients(expr, syms):
         factors = sympy.Mul.make_args(term)
         hit = [f for f in factors if f in members]
         if len(hit) > 1:
-            raise ValueError(f"Expected an expression linear in {list(syms)}; the term {term} is not.")
+            raise ValueError(
+                f"Expected an expression linear in {list(syms)}; the term {term} is not."
+            )
         key = hit[0] if hit else ONE
         rest = sympy.Mul(*[f for f in factors if f is not key]) if hit else term
         parts.setdefault(key, []).append(rest)
@@ -198,10 +212,11 @@ def zero_vector(residuals):
     return eq(sympy.ImmutableMatrix(residuals), sympy.zeros(len(residuals), 1))
 
 
-
 def vanishing_tail(x=None, at=0):
-    """First and second derivatives at ``at`` (0 or 1) of :math:`(x - at)^{j+3} g(x)` for any smooth g
-    (j >= 0): both 0. This is why only three Bernstein terms matter for derivatives of order <= 2 at an
+    """First and second derivatives at ``at`` (0 or 1) of :math:`(x - at)^{j+3} g(x)` for any
+    smooth g
+    (j >= 0): both 0. This is why only three Bernstein terms matter for derivatives of order <= 2
+    at an
     end point. At ``at = 1`` the variable :math:`y = 1 - x` is used (:math:`d/dx = -d/dy`)."""
     x = t if x is None else x
     g = sympy.Function("g")
@@ -210,4 +225,9 @@ def vanishing_tail(x=None, at=0):
     else:
         y = sympy.Symbol("y")
         f, sign = y ** (sym_j + 3) * g(1 - y), -1
-    return sympy.Tuple(*[sign**r * sympy.powsimp(sympy.expand(sympy.diff(f, y, r)), combine="exp").subs(y, 0) for r in (1, 2)])
+    return sympy.Tuple(
+        *[
+            sign**r * sympy.powsimp(sympy.expand(sympy.diff(f, y, r)), combine="exp").subs(y, 0)
+            for r in (1, 2)
+        ]
+    )

@@ -1,7 +1,8 @@
 """The core of the derivations: the :class:`Derivation` type, :class:`Table` (a step shown as a
 table) and the exact reduction of a check to True or False.
 
-A check is reduced with exact algebra only (expand, powsimp, cancel, combsimp; ``simplify`` only as a
+A check is reduced with exact algebra only (expand, powsimp, cancel, combsimp; ``simplify`` only as
+a
 last resort): it is proved or it is not, never by floating point.
 """
 
@@ -19,9 +20,12 @@ _LATEX_LIMIT = 1500
 
 
 def cancel_bases(e):
-    """Cancel the base of every power with a non-integer exponent (``((1-t)(1 + t/(1-t)))^n -> 1``)."""
+    """Cancel the base of every power with a non-integer exponent (``((1-t)(1 + t/(1-t)))^n ->
+    1``)."""
     return e.replace(
-        lambda x: isinstance(x, sympy.Pow) and not x.exp.is_Integer and (x.base.is_Add or x.base.is_Mul),
+        lambda x: (
+            isinstance(x, sympy.Pow) and not x.exp.is_Integer and (x.base.is_Add or x.base.is_Mul)
+        ),
         lambda x: sympy.Pow(sympy.cancel(x.base), x.exp),
     )
 
@@ -37,14 +41,25 @@ def _stage_expand_powsimp(e):
 
 
 def stage_bases(e):
-    """Combine powers with the same exponent and cancel their bases (``(1-t)^n (1 + t/(1-t))^n -> 1``)."""
+    """Combine powers with the same exponent and cancel their bases (``(1-t)^n (1 + t/(1-t))^n ->
+    1``)."""
     return _stage_expand_powsimp(cancel_bases(sympy.powsimp(e, force=True)))
 
 
 def _needs_simplify(e) -> bool:
-    """True when the cheaper stages cannot be conclusive: absolute values, trigonometric, exponential
+    """True when the cheaper stages cannot be conclusive: absolute values, trigonometric,
+    exponential
     or logarithmic functions, or roots (non-integer rational exponents)."""
-    if e.has(sympy.Abs, sympy.sign, sympy.Piecewise, sympy.exp, sympy.log, sympy.sin, sympy.cos, sympy.tan):
+    if e.has(
+        sympy.Abs,
+        sympy.sign,
+        sympy.Piecewise,
+        sympy.exp,
+        sympy.log,
+        sympy.sin,
+        sympy.cos,
+        sympy.tan,
+    ):
         return True
     return any(p.exp.is_Rational and not p.exp.is_Integer for p in e.atoms(sympy.Pow))
 
@@ -64,7 +79,8 @@ def _reductions(e):
 
 
 def _is_zero(e) -> bool:
-    """True when the expression is proved to be 0 by exact reductions, tried from cheap to costly."""
+    """True when the expression is proved to be 0 by exact reductions, tried from cheap to
+    costly."""
     e = sympy.sympify(e)
     if e == 0:
         return True
@@ -88,7 +104,8 @@ def _is_zero(e) -> bool:
 
 
 def _is_nonzero(e) -> bool:
-    """True when the expression is proved to be non-zero (a non-zero canonical rational function)."""
+    """True when the expression is proved to be non-zero (a non-zero canonical rational
+    function)."""
     e = sympy.cancel(sympy.expand(sympy.sympify(e)))
     if e.is_number:
         return e.is_zero is False
@@ -108,7 +125,13 @@ def _sign_holds(rel) -> bool:
         sympy.GreaterThan: ("is_nonnegative",),
     }
     (attr,) = ops[type(rel)]
-    for candidate in (d, cancel_bases(d).rewrite(sympy.factorial), sympy.cancel(sympy.expand(d)), sympy.factor(d), sympy.simplify(d)):
+    for candidate in (
+        d,
+        cancel_bases(d).rewrite(sympy.factorial),
+        sympy.cancel(sympy.expand(d)),
+        sympy.factor(d),
+        sympy.simplify(d),
+    ):
         value = getattr(candidate, attr)
         if value is not None:
             return bool(value)
@@ -140,13 +163,18 @@ def _holds(check) -> bool:
         return _is_zero(lhs - rhs)
     if isinstance(check, sympy.Unequality):
         return _is_nonzero(check.lhs - check.rhs)
-    if isinstance(check, (sympy.StrictLessThan, sympy.LessThan, sympy.StrictGreaterThan, sympy.GreaterThan)):
+    if isinstance(
+        check, (sympy.StrictLessThan, sympy.LessThan, sympy.StrictGreaterThan, sympy.GreaterThan)
+    ):
         return _sign_holds(check)
     if isinstance(check, (int, Fraction)) and not isinstance(check, bool):
         return check == 0
     if isinstance(check, sympy.Expr):
         return _is_zero(check)
-    raise TypeError(f"A check must be a sympy expression, relation, boolean, matrix or tuple of them; got {check!r}.")
+    raise TypeError(
+        "A check must be a sympy expression, relation, "
+        f"boolean, matrix or tuple of them; got {check!r}."
+    )
 
 
 def eq(lhs, rhs=0):
@@ -168,7 +196,6 @@ def conjunction(*conditions):
     if len(flat) == 1:
         return flat[0]
     return sympy.And._from_args(tuple(flat))
-
 
 
 # MathJax (the notebooks' renderer) reads \text{} literally apart from braces and $...$ math;
@@ -193,7 +220,11 @@ def _latex(obj) -> str:
     if isinstance(obj, str):
         return _text(obj)
     if isinstance(obj, np.ndarray):
-        obj = sympy.ImmutableMatrix(obj.tolist()) if obj.ndim == 2 else sympy.ImmutableMatrix([list(obj)])
+        obj = (
+            sympy.ImmutableMatrix(obj.tolist())
+            if obj.ndim == 2
+            else sympy.ImmutableMatrix([list(obj)])
+        )
     if isinstance(obj, (list, tuple)):
         obj = sympy.Tuple(*obj)
     if obj is True or obj is False:
@@ -207,7 +238,8 @@ def _latex(obj) -> str:
 
 
 class Table(sympy.Tuple):
-    """A table for a derivation step: the first row holds the column names, the others sympy objects.
+    """A table for a derivation step: the first row holds the column names, the others sympy
+    objects.
 
     It prints as a LaTeX array.
 
@@ -223,7 +255,10 @@ class Table(sympy.Tuple):
         rows = [sympy.Tuple(*r) for r in rows]
         for k, row in enumerate(rows):
             if len(row) != len(header):
-                raise ValueError(f"Every row of a Table must have {len(header)} entries like the header; row {k} has {len(row)}.")
+                raise ValueError(
+                    f"Every row of a Table must have {len(header)} "
+                    f"entries like the header; row {k} has {len(row)}."
+                )
         return super().__new__(cls, header, *rows)
 
     @property
@@ -243,7 +278,11 @@ class Table(sympy.Tuple):
 
 def _check_piece_latex(check) -> str:
     """One condition of a check: long zero-vector equations are summarised by their size."""
-    if isinstance(check, sympy.Equality) and isinstance(check.lhs, sympy.MatrixBase) and isinstance(check.rhs, sympy.MatrixBase):
+    if (
+        isinstance(check, sympy.Equality)
+        and isinstance(check.lhs, sympy.MatrixBase)
+        and isinstance(check.rhs, sympy.MatrixBase)
+    ):
         if check.rhs.is_zero_matrix and len(check.lhs) > 4:
             return _text(f"the {len(check.lhs)} differences") + r"\;=\;0"
     if isinstance(check, sympy.Expr) and not isinstance(check, sympy.Equality):
@@ -252,10 +291,15 @@ def _check_piece_latex(check) -> str:
 
 
 def _check_latex(check) -> str:
-    """The check as LaTeX: conjunctions with more than three cases are shown by their first case."""
+    """The check as LaTeX: conjunctions with more than three cases are shown by their first
+    case."""
     if isinstance(check, sympy.And) and len(check.args) > 3:
         first = check.args[0]
-        return _check_piece_latex(first) + r"\quad" + _text(f"and {len(check.args) - 1} more conditions")
+        return (
+            _check_piece_latex(first)
+            + r"\quad"
+            + _text(f"and {len(check.args) - 1} more conditions")
+        )
     if isinstance(check, sympy.And):
         return r"\;\wedge\;".join(_check_piece_latex(a) for a in check.args)
     return _check_piece_latex(check)
@@ -274,7 +318,8 @@ class Derivation:
     steps : sequence of (str, object)
         The intermediate expressions a student should see, each with a label (stored as a tuple).
     check : sympy object or bool
-        The last step of the proof: an expression that must reduce to 0, an equation, an inequality,
+        The last step of the proof: an expression that must reduce to 0, an equation, an
+        inequality,
         a matrix that must be zero, ``True``, or a conjunction (``sympy.And``) of these.
     scope : str
         ``"general n"`` or the range of degrees checked, e.g. ``"n = 1..8"``.
@@ -306,11 +351,20 @@ class Derivation:
             if not isinstance(value, str) or not value.strip():
                 raise TypeError(f"Derivation {name} must be a non-empty string; got {value!r}.")
         if isinstance(self.steps, (str, bytes)):
-            raise TypeError(f"Derivation steps must be a sequence of (label, expression) pairs; got the string {self.steps!r}.")
+            raise TypeError(
+                "Derivation steps must be a sequence of "
+                f"(label, expression) pairs; got the string {self.steps!r}."
+            )
         steps = []
         for k, step in enumerate(self.steps):
-            if not isinstance(step, (tuple, list)) or len(step) != 2 or not isinstance(step[0], str):
-                raise TypeError(f"Derivation steps must be (label, expression) pairs; step {k} is {step!r}.")
+            if (
+                not isinstance(step, (tuple, list))
+                or len(step) != 2
+                or not isinstance(step[0], str)
+            ):
+                raise TypeError(
+                    f"Derivation steps must be (label, expression) pairs; step {k} is {step!r}."
+                )
             steps.append((step[0], step[1]))
         notes = (self.notes,) if isinstance(self.notes, str) else tuple(self.notes)
         for k, note in enumerate(notes):
@@ -320,7 +374,10 @@ class Derivation:
         object.__setattr__(self, "notes", notes)
 
     def __repr__(self) -> str:
-        return f"Derivation({self.title!r}, {self.source!r}, scope={self.scope!r}, {len(self.steps)} steps, {len(self.notes)} notes)"
+        return (
+            f"Derivation({self.title!r}, {self.source!r}, "
+            f"scope={self.scope!r}, {len(self.steps)} steps, {len(self.notes)} notes)"
+        )
 
     def verify(self) -> bool:
         """Reduce the check with exact algebra; True when it is proved (the result is cached)."""
@@ -346,7 +403,8 @@ class Derivation:
         return "$$\\begin{array}{l}\n" + " \\\\\n".join(lines) + "\n\\end{array}$$"
 
     def as_markdown(self) -> str:
-        """The derivation as Markdown with LaTeX (title, source, scope, numbered steps, check, notes)."""
+        """The derivation as Markdown with LaTeX (title, source, scope, numbered steps, check,
+        notes)."""
         out = [f"### {self.title}", "", f"*Source:* {self.source} · *Scope:* {self.scope}", ""]
         for k, (label, obj) in enumerate(self.steps, start=1):
             out.append(f"{k}. {label}")

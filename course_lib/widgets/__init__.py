@@ -22,10 +22,12 @@ is active, also when a notebook runs without a browser). A change of a control c
 :mod:`course_lib` (the explorers contain no mathematics of their own) and updates the existing
 artists in place (``set_data``, ``set_offsets``, ``set_segments``, ``set_text``) before asking the
 canvas to redraw. Control points (and knots) can be dragged with the mouse; a *snap* box, on by
-default for exact input, rounds dragged coordinates to a dyadic grid so that the results stay exact.
+default for exact input, rounds dragged coordinates to a dyadic grid so that the results stay
+exact.
 Values are printed exactly (``course_lib.fmt``) when the input is exact and as decimals otherwise.
 Parameters (t, τ, a knot to insert) given as floats are read as the decimals they show, like slider
-values (0.3 is 3/10), so exact control points give exact readouts; float control points give floats.
+values (0.3 is 3/10), so exact control points give exact readouts; float control points give
+floats.
 
 Every explorer has a Reset button and exposes its state: ``explorer.state()`` (a dict), the state
 entries as attributes (``explorer.points``, ``explorer.t``, ...), ``explorer.fig``,
@@ -34,7 +36,8 @@ entries as attributes (``explorer.points``, ``explorer.t``, ...), ``explorer.fig
 Layout of the package: :mod:`~course_lib.widgets.base` (the base class :class:`Explorer`, and
 :class:`~course_lib.widgets.base.PointsExplorer` with the dragging of control points),
 :mod:`~course_lib.widgets.canvas` (the ipympl canvas), :mod:`~course_lib.widgets.png` (its frame
-encoder), :mod:`~course_lib.widgets.markup` (HTML of the readouts), :mod:`~course_lib.widgets.values`
+encoder), :mod:`~course_lib.widgets.markup` (HTML of the readouts),
+:mod:`~course_lib.widgets.values`
 (state values and :func:`parse_knots`), :mod:`~course_lib.widgets.data` (the texts' default data),
 :mod:`~course_lib.widgets.splines` (shared by the de Boor and knot insertion explorers) and one
 module per explorer. Everything public is importable from ``course_lib.widgets``; the tuning

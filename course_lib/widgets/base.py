@@ -15,13 +15,25 @@ import sympy
 from .. import plotting
 from .._validate import is_exact_array, to_float
 from .markup import esc, html_legend, value_text
-from .values import as_bool, as_planar, copy_state, same_value, slider_decimal, slider_digits, snap_step, within_half_step
+from .values import (
+    as_bool,
+    as_planar,
+    copy_state,
+    same_value,
+    slider_decimal,
+    slider_digits,
+    snap_step,
+    within_half_step,
+)
 from .canvas import new_canvas
 
 
 PICK_RADIUS = 12  # CSS pixels around a handle that start a drag
-MIN_FRAME_S = 0.033  # while playing or dragging, at most one frame per 33 ms is drawn (ipympl passes mouse moves at that rate)
-READOUT_S = 0.2  # ... and the readout and the controls are refreshed at most every 0.2 s (always at the end)
+# while playing or dragging, at most one frame per 33 ms is drawn (ipympl passes mouse moves at
+# that rate)
+MIN_FRAME_S = 0.033
+# ... and the readout and the controls are refreshed at most every 0.2 s (always at the end)
+READOUT_S = 0.2
 _NEVER_MS = 10**9  # the Play widget's own step interval: never (the kernel times the frames)
 CURVE_SAMPLES = 200
 
@@ -39,7 +51,8 @@ class Explorer:
     """Base class of the explorers: state, controls, in-place redraw, dragging, reset.
 
     Subclasses define ``_normalize`` (validate one state entry), ``_compute`` (call the pure
-    functions, return the derived values), ``_build`` (axes, artists, controls), ``_draw`` (update the
+    functions, return the derived values), ``_build`` (axes, artists, controls), ``_draw`` (update
+    the
     artists), ``_sync_controls``, ``_handles`` (what can be dragged) and ``_drag_to``
     (:class:`PointsExplorer` defines the last two for control points). Play sweeps the state entry
     named by ``played`` over ``_played_range()`` (0 to 1 by default, rounded to ``played_step``);
@@ -88,8 +101,12 @@ class Explorer:
         self.legend = self._html("explorer-legend")
         import ipywidgets as W
 
-        self.reset_button = W.Button(description="Reset", icon="undo", tooltip="restore the initial state",
-                                     layout=W.Layout(width="90px"))
+        self.reset_button = W.Button(
+            description="Reset",
+            icon="undo",
+            tooltip="restore the initial state",
+            layout=W.Layout(width="90px"),
+        )
         self.reset_button.add_class("explorer-reset")
         self.reset_button.on_click(lambda _b: self.reset())
         self._build()
@@ -110,9 +127,14 @@ class Explorer:
         return self.widget._repr_mimebundle_(**kwargs)
 
     def __repr__(self):
-        return f"<{type(self).__name__} #{self._uid}: " + ", ".join(
-            f"{k}={value_text(v) if isinstance(v, (np.ndarray, sympy.Basic)) else v!r}" for k, v in self._state.items()
-        ) + ">"
+        return (
+            f"<{type(self).__name__} #{self._uid}: "
+            + ", ".join(
+                f"{k}={value_text(v) if isinstance(v, (np.ndarray, sympy.Basic)) else v!r}"
+                for k, v in self._state.items()
+            )
+            + ">"
+        )
 
     def __getattr__(self, name):
         state = self.__dict__.get("_state")
@@ -130,8 +152,14 @@ class Explorer:
     def _layout(self):
         import ipywidgets as W
 
-        rows = [W.HBox(row, layout=W.Layout(flex_flow="row wrap", align_items="center")) for row in self._control_rows()]
-        body = W.HBox([self.canvas, self.readout], layout=W.Layout(flex_flow="row wrap", align_items="flex-start"))
+        rows = [
+            W.HBox(row, layout=W.Layout(flex_flow="row wrap", align_items="center"))
+            for row in self._control_rows()
+        ]
+        body = W.HBox(
+            [self.canvas, self.readout],
+            layout=W.Layout(flex_flow="row wrap", align_items="flex-start"),
+        )
         title = W.HTML(f"<b>{esc(self.title)}</b>")
         return W.VBox([title, *rows, self.legend, body, self.message])
 
@@ -152,7 +180,8 @@ class Explorer:
         unknown = sorted(set(changes) - set(self._state))
         if unknown:
             raise TypeError(
-                f"{type(self).__name__}.update() got unknown state entries {unknown}; known: {sorted(self._state)}."
+                f"{type(self).__name__}.update() got unknown "
+                f"state entries {unknown}; known: {sorted(self._state)}."
             )
         new = dict(self._state)
         for k, v in changes.items():
@@ -290,8 +319,17 @@ class Explorer:
     def _slider(self, name, lo, hi, step, description, cls=None, **kw):
         import ipywidgets as W
 
-        s = W.FloatSlider(value=lo, min=lo, max=hi, step=step, description=description, continuous_update=True,
-                          readout_format=f".{slider_digits(step)}f", layout=W.Layout(width="360px"), **kw)
+        s = W.FloatSlider(
+            value=lo,
+            min=lo,
+            max=hi,
+            step=step,
+            description=description,
+            continuous_update=True,
+            readout_format=f".{slider_digits(step)}f",
+            layout=W.Layout(width="360px"),
+            **kw,
+        )
         if cls:
             s.add_class(cls)
         s.observe(lambda ch: self._slider_moved(name, ch["new"], s.step), "value")
@@ -312,8 +350,15 @@ class Explorer:
     def _int_slider(self, name, lo, hi, description, cls=None):
         import ipywidgets as W
 
-        s = W.IntSlider(value=lo, min=lo, max=max(hi, lo), step=1, description=description, continuous_update=True,
-                        layout=W.Layout(width="300px"))
+        s = W.IntSlider(
+            value=lo,
+            min=lo,
+            max=max(hi, lo),
+            step=1,
+            description=description,
+            continuous_update=True,
+            layout=W.Layout(width="300px"),
+        )
         if cls:
             s.add_class(cls)
         s.observe(lambda ch: self._from_control(**{name: int(ch["new"])}), "value")
@@ -323,22 +368,37 @@ class Explorer:
     def _checkbox(self, name, description):
         import ipywidgets as W
 
-        c = W.Checkbox(value=bool(self._state[name]), description=description, indent=False,
-                       layout=W.Layout(width="auto"))
+        c = W.Checkbox(
+            value=bool(self._state[name]),
+            description=description,
+            indent=False,
+            layout=W.Layout(width="auto"),
+        )
         c.observe(lambda ch: self._from_control(**{name: bool(ch["new"])}), "value")
         self.controls[name] = c
         return c
 
     def _play(self, steps=None, interval=None):
-        """The Play control. Its buttons start and stop the animation, but the frames are timed here, in
-        the kernel: a Play widget stepping itself waits for the kernel to acknowledge each step before
-        it sends the next, which caps the animation at the round-trip rate (about 15 steps per second
+        """The Play control. Its buttons start and stop the animation, but the frames are timed
+        here, in
+        the kernel: a Play widget stepping itself waits for the kernel to acknowledge each step
+        before
+        it sends the next, which caps the animation at the round-trip rate (about 15 steps per
+        second
         in JupyterLab on a small machine)."""
         import ipywidgets as W
 
         self._frame_interval = interval or self.play_interval
-        p = W.Play(value=0, min=0, max=steps or self.play_steps, step=1, interval=_NEVER_MS,
-                   description="play", repeat=True, show_repeat=False)
+        p = W.Play(
+            value=0,
+            min=0,
+            max=steps or self.play_steps,
+            step=1,
+            interval=_NEVER_MS,
+            description="play",
+            repeat=True,
+            show_repeat=False,
+        )
         p.add_class("explorer-play")
         p.observe(lambda ch: self._played(ch["new"]), "value")
         p.observe(lambda ch: self._set_playing(bool(ch["new"])), "playing")
@@ -374,8 +434,10 @@ class Explorer:
         p.value = k
 
     def _redraw(self):
-        """Show the new state: while an animation or a drag runs, draw at once (at most one frame per
-        ``MIN_FRAME_S``, the last state always drawn); otherwise let the browser ask for the frame."""
+        """Show the new state: while an animation or a drag runs, draw at once (at most one frame
+        per
+        ``MIN_FRAME_S``, the last state always drawn); otherwise let the browser ask for the
+        frame."""
         if not self._animating:
             self.canvas.draw_idle()
             return
@@ -398,14 +460,16 @@ class Explorer:
         self._push_frame()
 
     def _push_frame(self):
-        """Draw and send the frame now, as a full image: frames sent without waiting for the browser
+        """Draw and send the frame now, as a full image: frames sent without waiting for the
+        browser
         to ask may be skipped by it (it shows the newest image), so none may depend on the previous
         one, as ipympl's "diff" images do."""
         self.canvas._force_full = True
         self.canvas.draw()
 
     def _show_readout(self, html):
-        """Set the readout; while an animation or a drag runs, at most every ``READOUT_S`` (the text
+        """Set the readout; while an animation or a drag runs, at most every ``READOUT_S`` (the
+        text
         is the part of a frame that costs the browser most), the last one shown at the end."""
         self._readout_pending = html
         self._flush_readout(force=not self._animating)
@@ -481,12 +545,23 @@ class Explorer:
         self._update_legend()
 
     def _update_legend(self):
-        steps = [f"{g[1]:g}" + (f" ({g[2]})" if g[2] else "") for g in self._grids.values() if g[1] is not None]
-        grid = f" &nbsp; <span style='color:#999'>grid step {', '.join(steps)}</span>" if steps else ""
-        self.legend.value = html_legend(getattr(self, "_legend_items", [])).replace("</div>", grid + "</div>")
+        steps = [
+            f"{g[1]:g}" + (f" ({g[2]})" if g[2] else "")
+            for g in self._grids.values()
+            if g[1] is not None
+        ]
+        grid = (
+            f" &nbsp; <span style='color:#999'>grid step {', '.join(steps)}</span>"
+            if steps
+            else ""
+        )
+        self.legend.value = html_legend(getattr(self, "_legend_items", [])).replace(
+            "</div>", grid + "</div>"
+        )
 
     def _set_view(self, ax, xlim, ylim):
-        """Set limits with equal scales on both axes (spans proportional to the box) and the grid."""
+        """Set limits with equal scales on both axes (spans proportional to the box) and the
+        grid."""
         pos = ax.get_position()
         w_in, h_in = self.fig.get_size_inches()
         ratio = (pos.width * w_in) / (pos.height * h_in)
@@ -516,10 +591,21 @@ class Explorer:
     def _ensure_visible(self):
         """Grow a view (never shrink it) when something left it, e.g. while dragging."""
         for ax, arrays in self._views():
-            pts = np.vstack([np.asarray(a, dtype=float).reshape(-1, 2) for a in arrays if a is not None and np.size(a)])
+            pts = np.vstack(
+                [
+                    np.asarray(a, dtype=float).reshape(-1, 2)
+                    for a in arrays
+                    if a is not None and np.size(a)
+                ]
+            )
             pts = pts[np.all(np.isfinite(pts), axis=1)]
             (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
-            if len(pts) and (pts[:, 0].min() < x0 or pts[:, 0].max() > x1 or pts[:, 1].min() < y0 or pts[:, 1].max() > y1):
+            if len(pts) and (
+                pts[:, 0].min() < x0
+                or pts[:, 0].max() > x1
+                or pts[:, 1].min() < y0
+                or pts[:, 1].max() > y1
+            ):
                 xlim, ylim = plotting.view_limits(pts, [[x0, y0], [x1, y1]], margin=0.05)
                 self._set_view(ax, xlim, ylim)
 
@@ -600,7 +686,8 @@ class Explorer:
     def control_positions(self):
         """Draggable handles in CSS pixels from the canvas's top-left corner (for UI tests).
 
-        Returns a list of dicts ``{"name", "index", "x", "y", "horizontal", "data"}`` (``data``: the
+        Returns a list of dicts ``{"name", "index", "x", "y", "horizontal", "data"}`` (``data``:
+        the
         handle's coordinates in the axes).
         """
         for ax in self.fig.axes:
@@ -614,8 +701,16 @@ class Explorer:
             data = np.asarray(pts, dtype=float)
             disp = ax.transData.transform(data)
             for i, (x, y) in enumerate(disp):
-                out.append({"name": name, "index": i, "x": float(x / ratio), "y": float((height - y) / ratio),
-                            "horizontal": bool(horizontal), "data": [float(v) for v in data[i]]})
+                out.append(
+                    {
+                        "name": name,
+                        "index": i,
+                        "x": float(x / ratio),
+                        "y": float((height - y) / ratio),
+                        "horizontal": bool(horizontal),
+                        "data": [float(v) for v in data[i]],
+                    }
+                )
         return out
 
     def _css_id(self):
@@ -652,14 +747,15 @@ class PointsExplorer(Explorer):
         return snap_step(span)
 
     def _polygon_artist(self, ax):
-        line, = ax.plot([], [], **plotting.style("polygon"))
+        (line,) = ax.plot([], [], **plotting.style("polygon"))
         self.artists["polygon"] = line
         return line
 
     def _points_readout(self, P, name="b"):
         exact = is_exact_array(P)
-        return ", ".join(f"{name}<sub>{i}</sub> = {esc(value_text(p, exact))}" for i, p in enumerate(P))
-
+        return ", ".join(
+            f"{name}<sub>{i}</sub> = {esc(value_text(p, exact))}" for i, p in enumerate(P)
+        )
 
     def _handles(self):
         return [("points", self.ax, to_float(self._state["points"]), False)]

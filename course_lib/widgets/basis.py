@@ -1,5 +1,4 @@
-"""6. The B-spline basis explorer.
-"""
+"""6. The B-spline basis explorer."""
 
 from __future__ import annotations
 
@@ -14,7 +13,9 @@ from .base import Explorer
 from .data import BENSID_4_1_KNOTS
 
 
-SUPPORT_ALPHA = plotting.style("support")["alpha"]  # the support band: the palette's yellow at this opacity
+SUPPORT_ALPHA = plotting.style("support")[
+    "alpha"
+]  # the support band: the palette's yellow at this opacity
 DOMAIN_ALPHA = 0.08  # the domain band: sky blue at this opacity
 
 
@@ -45,15 +46,19 @@ def shading_bands(support, domain):
 def shading_colours(background):
     """Opaque RGB colours of the three kinds of band: what the support (yellow, ``SUPPORT_ALPHA``)
     and the domain (sky, ``DOMAIN_ALPHA``) give composited over ``background`` with the "over"
-    operator, c = alpha * colour + (1 - alpha) * under, the domain above the support where both are."""
+    operator, c = alpha * colour + (1 - alpha) * under, the domain above the support where both
+    are."""
     from matplotlib.colors import to_rgb
 
     pal = plotting.PALETTE
     under = np.array(to_rgb(background))
     sky, yellow = np.array(to_rgb(pal["sky"])), np.array(to_rgb(pal["yellow"]))
     support = SUPPORT_ALPHA * yellow + (1 - SUPPORT_ALPHA) * under
-    return {"domain": tuple(DOMAIN_ALPHA * sky + (1 - DOMAIN_ALPHA) * under), "support": tuple(support),
-            "both": tuple(DOMAIN_ALPHA * sky + (1 - DOMAIN_ALPHA) * support)}
+    return {
+        "domain": tuple(DOMAIN_ALPHA * sky + (1 - DOMAIN_ALPHA) * under),
+        "support": tuple(support),
+        "both": tuple(DOMAIN_ALPHA * sky + (1 - DOMAIN_ALPHA) * support),
+    }
 
 
 class BasisExplorer(Explorer):
@@ -69,8 +74,16 @@ class BasisExplorer(Explorer):
         U = bspline.validate_knots(BENSID_4_1_KNOTS if knots is None else knots)
         F = to_float(U)
         self._snap = snap_step(float(F[-1] - F[0]) or 1.0)
-        super().__init__(dict(knots=U, degree=degree, selected=selected, t=U[0] + (U[-1] - U[0]) / 2,
-                              knot=0, snap=is_exact_array(U)))
+        super().__init__(
+            dict(
+                knots=U,
+                degree=degree,
+                selected=selected,
+                t=U[0] + (U[-1] - U[0]) / 2,
+                knot=0,
+                snap=is_exact_array(U),
+            )
+        )
 
     def _normalize(self, name, value, state):
         if name == "knots":
@@ -80,7 +93,9 @@ class BasisExplorer(Explorer):
         if name == "degree":
             d = as_count(value, "degree")
             if d > self.max_degree:
-                raise ValueError(f"degree must be at most {self.max_degree} in this explorer; got {d}.")
+                raise ValueError(
+                    f"degree must be at most {self.max_degree} in this explorer; got {d}."
+                )
             return d
         if name in ("selected", "knot"):
             return as_count(value, name)
@@ -95,12 +110,16 @@ class BasisExplorer(Explorer):
         count = len(U) - d - 1
         if count < 1:
             raise ValueError(
-                f"A knot vector for degree {d} needs at least degree + 2 = {d + 2} knots (one basis function); "
+                f"A knot vector for degree {d} needs at "
+                f"least degree + 2 = {d + 2} knots (one basis function); "
                 f"got {len(U)} knots."
             )
         if state["selected"] > count - 1:
             if "selected" in changed:
-                raise ValueError(f"selected must be the index of a basis function, 0..{count - 1}; got {state['selected']}.")
+                raise ValueError(
+                    "selected must be the index of a basis "
+                    f"function, 0..{count - 1}; got {state['selected']}."
+                )
             state["selected"] = count - 1
         if state["knot"] > len(U) - 1:
             if "knot" in changed:
@@ -109,7 +128,10 @@ class BasisExplorer(Explorer):
         lo, hi = U[0], U[-1]
         if state["t"] < lo or state["t"] > hi:
             if "t" in changed:
-                raise ValueError(f"t must lie in [t_0, t_m] = [{value_text(lo)}, {value_text(hi)}]; got {value_text(state['t'])}.")
+                raise ValueError(
+                    f"t must lie in [t_0, t_m] = [{value_text(lo)}, "
+                    f"{value_text(hi)}]; got {value_text(state['t'])}."
+                )
             state["t"] = min(max(state["t"], lo), hi)
         return state
 
@@ -135,7 +157,8 @@ class BasisExplorer(Explorer):
     def _build(self):
         from matplotlib.collections import LineCollection, PolyCollection
 
-        # Only the knot axis has labels (the knot values), drawn by _label_knots with their own ticks:
+        # Only the knot axis has labels (the knot values), drawn by _label_knots with their own
+        # ticks:
         # matplotlib's tick machinery (locator, formatter, label boxes of every axes sharing x)
         # tripled the time of a frame.
         self.fig.subplots_adjust(0.02, 0.08, 0.98, 0.99, hspace=0.02)
@@ -154,49 +177,83 @@ class BasisExplorer(Explorer):
         A["zero"] = ax.axhline(0, **plotting.style("grid"))
         A["one"] = ax.axhline(1, **plotting.style("grid"))
         # The support of the selected function and the domain, as opaque bands under everything
-        # (see shading_bands): translucent rectangles over the whole height cost 1.2 ms each a frame.
-        A["shading"] = ax.add_collection(PolyCollection([], linewidths=0, zorder=-1,
-                                                        transform=ax.get_xaxis_transform()))
-        self.shading = []  # (x0, x1, what) of each band drawn, what in {"support", "domain", "both"}
-        # the bands' colours over what shows under them: the figure's background (the axes have none)
-        self._shading_colours = shading_colours(ax.get_facecolor() if ax.axison else self.fig.get_facecolor())
+        # (see shading_bands): translucent rectangles over the whole height cost 1.2 ms each a
+        # frame.
+        A["shading"] = ax.add_collection(
+            PolyCollection([], linewidths=0, zorder=-1, transform=ax.get_xaxis_transform())
+        )
+        # (x0, x1, what) of each band drawn, what in {"support", "domain", "both"}
+        self.shading = []
+        # the bands' colours over what shows under them: the figure's background (the axes have
+        # none)
+        self._shading_colours = shading_colours(
+            ax.get_facecolor() if ax.axison else self.fig.get_facecolor()
+        )
         A["basis"] = ax.add_collection(LineCollection([], lw=1.6, zorder=3))
-        A["selected"], = ax.plot([], [], color=pal["vermillion"], lw=3.2, zorder=4)
-        A["sum"], = ax.plot([], [], **plotting.style("sum"))
+        (A["selected"],) = ax.plot([], [], color=pal["vermillion"], lw=3.2, zorder=4)
+        (A["sum"],) = ax.plot([], [], **plotting.style("sum"))
         A["cursor"] = ax.axvline(0, color=pal["grey"], lw=1, ls=":")
-        A["cursor_points"], = ax.plot([], [], ls="", marker="o", ms=np.sqrt(26), mew=0, color=pal["black"],
-                                      zorder=6)  # a line's markers: see SubdivisionExplorer._build
-        A["knot_ticks"] = kx.add_collection(LineCollection([], colors=pal["black"], lw=0.8,
-                                                           transform=kx.get_xaxis_transform()))
+        (A["cursor_points"],) = ax.plot(
+            [], [], ls="", marker="o", ms=np.sqrt(26), mew=0, color=pal["black"], zorder=6
+        )  # a line's markers: see SubdivisionExplorer._build
+        A["knot_ticks"] = kx.add_collection(
+            LineCollection([], colors=pal["black"], lw=0.8, transform=kx.get_xaxis_transform())
+        )
         # the labels as glyph outlines, one collection for all: a text artist is rasterized by
         # FreeType at every draw (0.7 ms each, a third of a dragged frame with seven knots)
         from matplotlib.collections import PathCollection
         from matplotlib.transforms import Affine2D
 
-        A["knot_labels"] = kx.add_collection(PathCollection(
-            [], facecolors=pal["black"], linewidths=0, transform=Affine2D().scale(self.fig.dpi / 72),
-            offsets=np.zeros((0, 2)), offset_transform=kx.get_xaxis_transform(), clip_on=False))
-        A["knots"], = kx.plot([], [], **plotting.style("knot"))
-        A["knot_selected"], = kx.plot([], [], marker="o", ms=14, mfc="none", mec=pal["vermillion"], mew=2, ls="")
-        self._set_legend([("N_i,d", pal["blue"], False), ("selected N_i,d", pal["vermillion"], False),
-                          ("sum", pal["black"], True), ("support of the selected one", pal["yellow"], False)])
+        A["knot_labels"] = kx.add_collection(
+            PathCollection(
+                [],
+                facecolors=pal["black"],
+                linewidths=0,
+                transform=Affine2D().scale(self.fig.dpi / 72),
+                offsets=np.zeros((0, 2)),
+                offset_transform=kx.get_xaxis_transform(),
+                clip_on=False,
+            )
+        )
+        (A["knots"],) = kx.plot([], [], **plotting.style("knot"))
+        (A["knot_selected"],) = kx.plot(
+            [], [], marker="o", ms=14, mfc="none", mec=pal["vermillion"], mew=2, ls=""
+        )
+        self._set_legend(
+            [
+                ("N_i,d", pal["blue"], False),
+                ("selected N_i,d", pal["vermillion"], False),
+                ("sum", pal["black"], True),
+                ("support of the selected one", pal["yellow"], False),
+            ]
+        )
         import ipywidgets as W
 
         U = self._state["knots"]
-        self._slider("t", float(U[0]), float(U[-1]), self._t_step(), "t", cls="explorer-main-slider")
+        self._slider(
+            "t", float(U[0]), float(U[-1]), self._t_step(), "t", cls="explorer-main-slider"
+        )
         self._play()
         self._int_slider("degree", 0, self.max_degree, "degree")
         self._int_slider("selected", 0, len(U) - 2, "N_i: i =")
         self._int_slider("knot", 0, len(U) - 1, "knot j =")
-        self.knot_text = W.Text(value=self._knot_text(U), description="knots", continuous_update=False,
-                                layout=W.Layout(width="420px"))
+        self.knot_text = W.Text(
+            value=self._knot_text(U),
+            description="knots",
+            continuous_update=False,
+            layout=W.Layout(width="420px"),
+        )
         self.knot_text.add_class("explorer-knot-text")
-        self.knot_text.observe(lambda ch: self._from_control(_resync=False, knots=ch["new"]), "value")
+        self.knot_text.observe(
+            lambda ch: self._from_control(_resync=False, knots=ch["new"]), "value"
+        )
         self.controls["knots"] = self.knot_text
         self.buttons = {}
-        for label, action, tip in (("duplicate t_j", self.duplicate_knot, "raise the multiplicity of knot j"),
-                                   ("remove t_j", self.remove_knot, "remove knot j"),
-                                   ("insert t", self.add_knot, "add a knot at the cursor t")):
+        for label, action, tip in (
+            ("duplicate t_j", self.duplicate_knot, "raise the multiplicity of knot j"),
+            ("remove t_j", self.remove_knot, "remove knot j"),
+            ("insert t", self.add_knot, "add a knot at the cursor t"),
+        ):
             b = W.Button(description=label, tooltip=tip, layout=W.Layout(width="auto"))
             b.on_click(lambda _b, action=action: self._button(action))
             self.buttons[label] = b
@@ -245,8 +302,12 @@ class BasisExplorer(Explorer):
 
     def _control_rows(self):
         c = self.controls
-        return [[c["t"], c["play"], self.reset_button], [c["degree"], c["selected"]],
-                [c["knot"], *self.buttons.values(), c["snap"]], [self.knot_text]]
+        return [
+            [c["t"], c["play"], self.reset_button],
+            [c["degree"], c["selected"]],
+            [c["knot"], *self.buttons.values(), c["snap"]],
+            [self.knot_text],
+        ]
 
     def _after_change(self, changed):
         if "knots" in changed and self._drag is None:
@@ -265,15 +326,20 @@ class BasisExplorer(Explorer):
         xs = [float(v) for v in values]
         self.artists["knot_ticks"].set_segments([[(x, 0.0), (x, -0.06)] for x in xs])
         self.knot_labels = [(x, value_text(v)) for x, v in zip(xs, values)]
-        self.artists["knot_labels"].set_paths([self._label_path(text) for _x, text in self.knot_labels])
+        self.artists["knot_labels"].set_paths(
+            [self._label_path(text) for _x, text in self.knot_labels]
+        )
         self.artists["knot_labels"].set_offsets(np.array([(x, -0.1) for x in xs]).reshape(-1, 2))
 
     def _label_path(self, text, size=8):
-        """The outline of ``text`` at ``size`` points, in points, centred on x = 0 with its top at y = -2
+        """The outline of ``text`` at ``size`` points, in points, centred on x = 0 with its top at
+        y = -2
         (the tick ends just above)."""
         path = self._label_paths.get(text)
         if path is None:
-            if len(self._label_paths) >= 256:  # a drag without snapping makes new labels all the time
+            if (
+                len(self._label_paths) >= 256
+            ):  # a drag without snapping makes new labels all the time
                 self._label_paths.clear()
             from matplotlib.font_manager import FontProperties
             from matplotlib.path import Path
@@ -295,7 +361,12 @@ class BasisExplorer(Explorer):
         ts, N = d["ts"], d["values"]
         if {"knots", "degree"} & changed:
             A["basis"].set_segments([np.column_stack([ts, N[:, k]]) for k in range(N.shape[1])])
-            A["basis"].set_color([plotting._BASIS_COLORS[k % len(plotting._BASIS_COLORS)] for k in range(N.shape[1])])
+            A["basis"].set_color(
+                [
+                    plotting._BASIS_COLORS[k % len(plotting._BASIS_COLORS)]
+                    for k in range(N.shape[1])
+                ]
+            )
             A["sum"].set_data(ts, N.sum(axis=1))
             marks = d["marks"]
             A["knots"].set_data(marks[:, 0], marks[:, 1])
@@ -303,7 +374,9 @@ class BasisExplorer(Explorer):
         domain = None if d["domain"] is None else tuple(float(v) for v in d["domain"])
         self.shading = shading_bands((float(Uf[i]), float(Uf[i + dgr + 1])), domain)
         colours = self._shading_colours
-        A["shading"].set_verts([[(x0, 0), (x1, 0), (x1, 1), (x0, 1)] for x0, x1, _w in self.shading])
+        A["shading"].set_verts(
+            [[(x0, 0), (x1, 0), (x1, 1), (x0, 1)] for x0, x1, _w in self.shading]
+        )
         A["shading"].set_facecolors([colours[w] for _x0, _x1, w in self.shading])
         j = s["knot"]
         A["knot_selected"].set_data([d["marks"][j, 0]], [d["marks"][j, 1]])
@@ -313,18 +386,32 @@ class BasisExplorer(Explorer):
         nz = np.nonzero(vals)[0]
         A["cursor_points"].set_data(np.full(len(nz), t), vals[nz])
         exact = is_exact_array(d["at_t"])
-        rows = [[f"N<sub>{k},{dgr}</sub>(t)", esc(value_text(v, exact))] for k, v in enumerate(d["at_t"]) if v != 0]
+        rows = [
+            [f"N<sub>{k},{dgr}</sub>(t)", esc(value_text(v, exact))]
+            for k, v in enumerate(d["at_t"])
+            if v != 0
+        ]
         total = sum(d["at_t"]) if len(d["at_t"]) else 0
-        dom = "none (too few knots)" if d["domain"] is None else f"[{value_text(d['domain'][0])}, {value_text(d['domain'][1])}]"
-        self._show_readout((
-            f"<div style='font-family:sans-serif;font-size:13px'>knots <span class='explorer-knots'>"
-            f"({esc(self._knot_text(U))})</span>, degree {dgr}, {N.shape[1]} basis functions<br>"
-            f"domain [t<sub>{dgr}</sub>, t<sub>{len(U) - 1 - dgr}</sub>] = {esc(dom)}<br>"
-            f"support of N<sub>{i},{dgr}</sub>: [t<sub>{i}</sub>, t<sub>{i + dgr + 1}</sub>) = "
-            f"[{esc(value_text(U[i]))}, {esc(value_text(U[i + dgr + 1]))})<br>"
-            f"at t = {esc(value_text(s['t']))}: sum = <b class='explorer-point'>{esc(value_text(total, exact))}</b></div>"
-            + html_table(rows)
-        ))
+        dom = (
+            "none (too few knots)"
+            if d["domain"] is None
+            else f"[{value_text(d['domain'][0])}, {value_text(d['domain'][1])}]"
+        )
+        self._show_readout(
+            (
+                "<div style='font-family:sans-serif;font-size:13px'>knots "
+                "<span class='explorer-knots'>"
+                f"({esc(self._knot_text(U))})</span>, degree "
+                f"{dgr}, {N.shape[1]} basis functions<br>"
+                f"domain [t<sub>{dgr}</sub>, t<sub>{len(U) - 1 - dgr}</sub>] = {esc(dom)}<br>"
+                f"support of N<sub>{i},{dgr}</sub>: [t<sub>{i}</sub>, "
+                f"t<sub>{i + dgr + 1}</sub>) = "
+                f"[{esc(value_text(U[i]))}, {esc(value_text(U[i + dgr + 1]))})<br>"
+                f"at t = {esc(value_text(s['t']))}: sum "
+                f"= <b class='explorer-point'>{esc(value_text(total, exact))}</b></div>"
+                + html_table(rows)
+            )
+        )
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -367,12 +454,15 @@ class BasisExplorer(Explorer):
 def basis_explorer(knots=None, degree=2, selected=0):
     r"""Explore the B-spline basis functions :math:`N_{i,d}` of an editable knot vector.
 
-    All basis functions (Cox–de Boor recursion, :func:`course_lib.plotting.basis_samples`) and their
+    All basis functions (Cox–de Boor recursion, :func:`course_lib.plotting.basis_samples`) and
+    their
     sum (1 on the domain :math:`[t_d, t_{m-d}]`, lightly shaded; Bensid §4.3.4) are drawn; the
     support :math:`[t_i, t_{i+d+1})` of the selected :math:`N_{i,d}` is highlighted (Bensid
     §4.3.1). Knots are markers on the knot axis below, stacked when repeated: drag them, or change
-    the multiplicity of knot j with *duplicate* / *remove*, insert a knot at the cursor t, or type a
-    whole knot vector (exact entries such as ``1/3`` or ``2.5``). Invalid input shows a message in the
+    the multiplicity of knot j with *duplicate* / *remove*, insert a knot at the cursor t, or type
+    a
+    whole knot vector (exact entries such as ``1/3`` or ``2.5``). Invalid input shows a message in
+    the
     widget. The cursor t (slider and play button) prints the values :math:`N_{i,d}(t)`
     (:func:`course_lib.bspline.basis_all`), exactly for exact knots. Bensid exemple 4.1 (default).
 

@@ -1,4 +1,5 @@
-"""The explorers' figure: a matplotlib figure on ipympl's canvas widget, outside pyplot, with a cheaper
+"""The explorers' figure: a matplotlib figure on ipympl's canvas widget, outside pyplot, with a
+cheaper
 frame image (:func:`course_lib.widgets.png.encode_png`) and no pointer messages to a hidden footer.
 """
 
@@ -27,17 +28,21 @@ def canvas_class():
 
         The protocol is ipympl's: after a redraw the front end receives either the full image or,
         when nothing is transparent, a "diff" image in which unchanged pixels are 0. Pillow's PNG
-        encoder chooses a row filter by trying all five, which for a 560 x 380 frame costs more than
+        encoder chooses a row filter by trying all five, which for a 560 x 380 frame costs more
+        than
         drawing the figure (7 ms against 4.5, at zlib level 1); unfiltered rows compress as well on
-        these flat images, in about 2 ms with zlib and 0.4 ms with ISA-L (see :func:`deflate_function`).
+        these flat images, in about 2 ms with zlib and 0.4 ms with ISA-L (see
+        :func:`deflate_function`).
         Falls back to the inherited method if the canvas lacks the expected attributes. While the
         footer is hidden, the toolbar's messages (the pointer's coordinates after each mouse move)
         are not sent.
         """
 
         def send_json(self, content):
-            # matplotlib's toolbar puts the pointer's coordinates in the canvas's footer after every
-            # mouse move; the explorers hide the footer, so that message (one more widget update for
+            # matplotlib's toolbar puts the pointer's coordinates in the canvas's footer after
+            # every
+            # mouse move; the explorers hide the footer, so that message (one more widget update
+            # for
             # the browser per move, during a drag as often as the frames) would go nowhere.
             if content.get("type") == "message" and not self.footer_visible:
                 return
@@ -52,7 +57,9 @@ def canvas_class():
                 return None
             rgba = np.asarray(self.get_renderer().buffer_rgba())
             words = rgba.view(np.uint32)[..., 0]
-            full = bool(force) or words.shape != np.shape(last) or bool((rgba[..., 3] != 255).any())
+            full = (
+                bool(force) or words.shape != np.shape(last) or bool((rgba[..., 3] != 255).any())
+            )
             self.set_image_mode("full" if full else "diff")
             frame = words if full else np.where(words != last, words, 0)
             self._last_buff = words.copy()
@@ -73,7 +80,9 @@ def new_canvas(figsize, num):
     canvas = canvas_class()(fig)
     with warnings.catch_warnings():
         # ipympl's toolbar passes its canvas on to traitlets, which warns about it
-        warnings.filterwarnings("ignore", message="Passing unrecognized arguments", category=DeprecationWarning)
+        warnings.filterwarnings(
+            "ignore", message="Passing unrecognized arguments", category=DeprecationWarning
+        )
         FigureManager(canvas, num)
     canvas.header_visible = False
     canvas.footer_visible = False

@@ -1,5 +1,4 @@
-"""1. The de Casteljau explorer.
-"""
+"""1. The de Casteljau explorer."""
 
 from __future__ import annotations
 
@@ -25,8 +24,17 @@ class CasteljauExplorer(PointsExplorer):
     def __init__(self, points=None, t=0.5):
         P = as_planar(BENSID_2_2 if points is None else points)
         self._snap = self._snap_for(P)
-        super().__init__(dict(points=P, t=t, level=len(P) - 1, trace=False, construction=True, hull=False,
-                              snap=is_exact_array(P)))
+        super().__init__(
+            dict(
+                points=P,
+                t=t,
+                level=len(P) - 1,
+                trace=False,
+                construction=True,
+                hull=False,
+                snap=is_exact_array(P),
+            )
+        )
 
     def _normalize(self, name, value, state):
         if name == "t":
@@ -40,7 +48,9 @@ class CasteljauExplorer(PointsExplorer):
     def _adjust(self, state, changed):
         n = len(state["points"]) - 1
         if "points" in changed and "level" not in changed:
-            state["level"] = n if state["level"] >= len(self._state["points"]) - 1 else min(state["level"], n)
+            state["level"] = (
+                n if state["level"] >= len(self._state["points"]) - 1 else min(state["level"], n)
+            )
         if state["level"] > n:
             raise ValueError(f"level must be between 0 and the degree {n}; got {state['level']}.")
         return state
@@ -61,7 +71,9 @@ class CasteljauExplorer(PointsExplorer):
         d["levels"] = levels
         d["point"] = levels[-1][0]
         d["exact"] = is_exact_array(levels[-1])
-        d["float_levels"] = bezier.de_casteljau_levels(d["float_points"], float(t)) if d["exact"] else levels
+        d["float_levels"] = (
+            bezier.de_casteljau_levels(d["float_points"], float(t)) if d["exact"] else levels
+        )
         return d
 
     def _public(self, d):
@@ -77,17 +89,25 @@ class CasteljauExplorer(PointsExplorer):
         self._add_grid(ax)
         A = self.artists
         A["hull"] = ax.add_patch(Polygon(np.zeros((3, 2)), closed=True, **plotting.style("hull")))
-        A["extension"], = ax.plot([], [], **plotting.style("curve_extension"))
-        A["curve"], = ax.plot([], [], **plotting.style("curve"))
-        A["trace"], = ax.plot([], [], **plotting.style("trace"))
+        (A["extension"],) = ax.plot([], [], **plotting.style("curve_extension"))
+        (A["curve"],) = ax.plot([], [], **plotting.style("curve"))
+        (A["trace"],) = ax.plot([], [], **plotting.style("trace"))
         self._polygon_artist(ax)
         A["levels"] = ax.add_collection(LineCollection([], lw=1.4, zorder=6))
-        A["level_points"] = ax.scatter(np.zeros(0), np.zeros(0), s=28, zorder=7, edgecolors="black", linewidths=0.5)
-        A["point"], = ax.plot([], [], **plotting.style("point"))
+        A["level_points"] = ax.scatter(
+            np.zeros(0), np.zeros(0), s=28, zorder=7, edgecolors="black", linewidths=0.5
+        )
+        (A["point"],) = ax.plot([], [], **plotting.style("point"))
         pal = plotting.PALETTE
-        self._set_legend([("curve on [0, 1]", pal["blue"], False), ("extension", pal["blue"], True),
-                          ("control polygon (drag the points)", pal["grey"], True),
-                          ("construction levels", pal["sky"], False), ("C(t)", pal["vermillion"], False)])
+        self._set_legend(
+            [
+                ("curve on [0, 1]", pal["blue"], False),
+                ("extension", pal["blue"], True),
+                ("control polygon (drag the points)", pal["grey"], True),
+                ("construction levels", pal["sky"], False),
+                ("C(t)", pal["vermillion"], False),
+            ]
+        )
         lo, hi = self.t_range
         self._slider("t", lo, hi, 0.01, "t", cls="explorer-main-slider")
         self._play()
@@ -100,7 +120,10 @@ class CasteljauExplorer(PointsExplorer):
 
     def _control_rows(self):
         c = self.controls
-        return [[c["t"], c["play"], self.reset_button], [c["level"], c["construction"], c["trace"], c["hull"], c["snap"]]]
+        return [
+            [c["t"], c["play"], self.reset_button],
+            [c["level"], c["construction"], c["trace"], c["hull"], c["snap"]],
+        ]
 
     def _views(self):
         d = self._derived
@@ -133,11 +156,15 @@ class CasteljauExplorer(PointsExplorer):
         polys = plotting.level_polylines(d["float_levels"], level) if s["construction"] else []
         segs = [p for p in polys if len(p) > 1]
         A["levels"].set_segments(segs)
-        A["levels"].set_color([plotting.level_color(r) for r, p in enumerate(polys, start=1) if len(p) > 1])
+        A["levels"].set_color(
+            [plotting.level_color(r) for r, p in enumerate(polys, start=1) if len(p) > 1]
+        )
         inner = [(r, p) for r, p in enumerate(polys, start=1) if r < n]
         offs = np.vstack([p for _, p in inner]) if inner else np.zeros((0, 2))
         A["level_points"].set_offsets(offs)
-        A["level_points"].set_facecolors([plotting.level_color(r) for r, p in inner for _ in range(len(p))])
+        A["level_points"].set_facecolors(
+            [plotting.level_color(r) for r, p in inner for _ in range(len(p))]
+        )
         pt = d["float_levels"][-1][0]
         if level == n:
             A["point"].set_data([pt[0]], [pt[1]])
@@ -147,10 +174,14 @@ class CasteljauExplorer(PointsExplorer):
         rows = []
         for r, lv in enumerate(d["levels"][: level + 1]):
             rows.append([f"r={r}", " ".join(esc(value_text(p, exact)) for p in lv)])
-        head = (f"<div style='font-family:sans-serif'>t = {esc(value_text(s['t'], is_exact_value(s['t'])))}<br>"
-                f"<b>C(t) = <span class='explorer-point'>{esc(value_text(d['point'], exact))}</span></b>"
-                f"{esc(approx_text(d['point'], exact))}"
-                f"{'' if level == n else ' (shown at level ' + str(n) + ')'}</div>")
+        head = (
+            "<div style='font-family:sans-serif'>t = "
+            f"{esc(value_text(s['t'], is_exact_value(s['t'])))}<br>"
+            "<b>C(t) = <span class='explorer-point'>"
+            f"{esc(value_text(d['point'], exact))}</span></b>"
+            f"{esc(approx_text(d['point'], exact))}"
+            f"{'' if level == n else ' (shown at level ' + str(n) + ')'}</div>"
+        )
         self._show_readout(head + html_table(rows, caption="levels b<sub>i</sub><sup>r</sup>(t)"))
 
     def _sync_controls(self):
@@ -164,12 +195,15 @@ class CasteljauExplorer(PointsExplorer):
 
 
 def casteljau_explorer(points=None, t=0.5):
-    r"""Explore the de Casteljau algorithm :math:`b_i^r(t) = (1-t)b_i^{r-1}(t) + t\,b_{i+1}^{r-1}(t)`.
+    r"""Explore the de Casteljau algorithm :math:`b_i^r(t) = (1-t)b_i^{r-1}(t) +
+    t\,b_{i+1}^{r-1}(t)`.
 
     A t slider (from -0.5 to 1.5, so that the extrapolation outside [0, 1] of Notes §2.2 can be
     seen) with a play button, a *level* slider that reveals the levels :math:`r = 1, \dots, n` one
-    at a time, toggles for the construction lines, the trace of the curve from 0 to t and the convex
-    hull, and draggable control points. The triangle of points is printed beside the figure, exactly
+    at a time, toggles for the construction lines, the trace of the curve from 0 to t and the
+    convex
+    hull, and draggable control points. The triangle of points is printed beside the figure,
+    exactly
     for exact input. The values come from :func:`course_lib.bezier.de_casteljau_levels` and
     :func:`course_lib.bezier.evaluate`. Bensid §2.4, exemple 2.2 (the default cubic); Benítez §3.
 
@@ -182,7 +216,8 @@ def casteljau_explorer(points=None, t=0.5):
     Returns
     -------
     CasteljauExplorer
-        State entries: ``points``, ``t``, ``level``, ``trace``, ``construction``, ``hull``, ``snap``;
+        State entries: ``points``, ``t``, ``level``, ``trace``, ``construction``, ``hull``,
+        ``snap``;
         ``state()`` adds ``point`` (:math:`C(t)`) and ``levels``.
 
     Raises

@@ -1,5 +1,4 @@
-"""7. The de Boor explorer.
-"""
+"""7. The de Boor explorer."""
 
 from __future__ import annotations
 
@@ -40,7 +39,10 @@ class DeBoorExplorer(SplineExplorer):
         self._check_counts(state)
         if state["level"] > state["degree"]:
             if "level" in changed:
-                raise ValueError(f"level must be between 0 and the degree {state['degree']}; got {state['level']}.")
+                raise ValueError(
+                    "level must be between 0 and the degree "
+                    f"{state['degree']}; got {state['level']}."
+                )
             state["level"] = state["degree"]
         return state
 
@@ -74,16 +76,24 @@ class DeBoorExplorer(SplineExplorer):
         geometry_axes(ax)
         self._add_grid(ax)
         A, pal = self.artists, plotting.PALETTE
-        A["curve"], = ax.plot([], [], **plotting.style("curve"))
-        A["knot_points"], = ax.plot([], [], ls="", marker="D", ms=5, color=pal["blue"], zorder=4)
+        (A["curve"],) = ax.plot([], [], **plotting.style("curve"))
+        (A["knot_points"],) = ax.plot([], [], ls="", marker="D", ms=5, color=pal["blue"], zorder=4)
         self._polygon_artist(ax)
-        A["active"], = ax.plot([], [], color=pal["orange"], lw=3, alpha=0.6, zorder=4)
+        (A["active"],) = ax.plot([], [], color=pal["orange"], lw=3, alpha=0.6, zorder=4)
         A["levels"] = ax.add_collection(LineCollection([], lw=1.4, zorder=6))
-        A["level_points"] = ax.scatter(np.zeros(0), np.zeros(0), s=28, zorder=7, edgecolors="black", linewidths=0.5)
-        A["point"], = ax.plot([], [], **plotting.style("point"))
-        self._set_legend([("B-spline curve", pal["blue"], False), ("control polygon (drag)", pal["grey"], True),
-                          ("active points b_r-d..b_r", pal["orange"], False), ("levels", pal["sky"], False),
-                          ("B(t)", pal["vermillion"], False)])
+        A["level_points"] = ax.scatter(
+            np.zeros(0), np.zeros(0), s=28, zorder=7, edgecolors="black", linewidths=0.5
+        )
+        (A["point"],) = ax.plot([], [], **plotting.style("point"))
+        self._set_legend(
+            [
+                ("B-spline curve", pal["blue"], False),
+                ("control polygon (drag)", pal["grey"], True),
+                ("active points b_r-d..b_r", pal["orange"], False),
+                ("levels", pal["sky"], False),
+                ("B(t)", pal["vermillion"], False),
+            ]
+        )
         a, b = (float(v) for v in bspline.domain(self._state["knots"], self._state["degree"]))
         self._slider("t", a, b, self._domain_slider_step(), "t", cls="explorer-main-slider")
         self._play()
@@ -114,10 +124,16 @@ class DeBoorExplorer(SplineExplorer):
         A["active"].set_data(polys[0][:, 0], polys[0][:, 1])
         shown = polys[1:]
         A["levels"].set_segments([p for p in shown if len(p) > 1])
-        A["levels"].set_color([plotting.level_color(j) for j, p in enumerate(shown, start=1) if len(p) > 1])
+        A["levels"].set_color(
+            [plotting.level_color(j) for j, p in enumerate(shown, start=1) if len(p) > 1]
+        )
         inner = [(j, p) for j, p in enumerate(shown, start=1) if j < s["degree"]]
-        A["level_points"].set_offsets(np.vstack([p for _, p in inner]) if inner else np.zeros((0, 2)))
-        A["level_points"].set_facecolors([plotting.level_color(j) for j, p in inner for _ in range(len(p))])
+        A["level_points"].set_offsets(
+            np.vstack([p for _, p in inner]) if inner else np.zeros((0, 2))
+        )
+        A["level_points"].set_facecolors(
+            [plotting.level_color(j) for j, p in inner for _ in range(len(p))]
+        )
         if s["level"] == s["degree"]:
             pt = to_float(tab.point)
             A["point"].set_data([pt[0]], [pt[1]])
@@ -144,13 +160,19 @@ class DeBoorExplorer(SplineExplorer):
                     cells.append(f"{alpha}{esc(value_text(tab.points[j][i], exact))}")
             rows.append(cells)
         head = (
-            f"<div style='font-family:sans-serif;font-size:13px'>t = {esc(value_text(s['t']))} ∈ [t<sub>{r}</sub>, "
-            f"t<sub>{r + 1}</sub>) = [{esc(value_text(U[r]))}, {esc(value_text(U[r + 1]))}), r = {r}<br>"
-            f"B(t) = b<sub>{r}</sub><sup>{dg}</sup> = <b class='explorer-point'>{esc(value_text(tab.point, exact))}</b>"
+            "<div style='font-family:sans-serif;font-size:13px'>t "
+            f"= {esc(value_text(s['t']))} ∈ [t<sub>{r}</sub>, "
+            f"t<sub>{r + 1}</sub>) = [{esc(value_text(U[r]))}, "
+            f"{esc(value_text(U[r + 1]))}), r = {r}<br>"
+            f"B(t) = b<sub>{r}</sub><sup>{dg}</sup> = "
+            f"<b class='explorer-point'>{esc(value_text(tab.point, exact))}</b>"
             f"{esc(approx_text(tab.point, exact))}</div>"
         )
-        return head + html_table(rows, header=[""] + [f"i={i}" for i in cols],
-                             caption="α<sub>i</sub><sup>j</sup> and b<sub>i</sub><sup>j</sup>")
+        return head + html_table(
+            rows,
+            header=[""] + [f"i={i}" for i in cols],
+            caption="α<sub>i</sub><sup>j</sup> and b<sub>i</sub><sup>j</sup>",
+        )
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -164,9 +186,9 @@ class DeBoorExplorer(SplineExplorer):
         self._sync_play()
 
 
-
 def deboor_explorer(points=None, knots=None, degree=3, t=None):
-    r"""Explore the de Boor algorithm :math:`b_i^j = (1 - \alpha_i^j) b_{i-1}^{j-1} + \alpha_i^j b_i^j`.
+    r"""Explore the de Boor algorithm :math:`b_i^j = (1 - \alpha_i^j) b_{i-1}^{j-1} + \alpha_i^j
+    b_i^j`.
 
     A t slider over the domain :math:`[t_d, t_{m-d}]` with a play button; the active control points
     :math:`b_{r-d}, \dots, b_r` of the span :math:`[t_r, t_{r+1})` of t, the levels of the
@@ -191,7 +213,8 @@ def deboor_explorer(points=None, knots=None, degree=3, t=None):
     Returns
     -------
     DeBoorExplorer
-        State entries ``points``, ``knots``, ``degree``, ``t``, ``level``, ``snap``; ``state()`` adds
+        State entries ``points``, ``knots``, ``degree``, ``t``, ``level``, ``snap``; ``state()``
+        adds
         ``point``, ``span`` and ``table`` (a :class:`course_lib.bspline.DeBoorTable`).
 
     Raises

@@ -1,5 +1,4 @@
-"""4. The derivative explorer: tangent vector, hodograph, curvature comb.
-"""
+"""4. The derivative explorer: tangent vector, hodograph, curvature comb."""
 
 from __future__ import annotations
 
@@ -28,13 +27,17 @@ class DerivativeExplorer(PointsExplorer):
     def __init__(self, points=None, weights=None, t=0.3):
         P = as_planar(BENSID_2_3 if points is None else points, min_points=2)
         self._snap = self._snap_for(P)
-        super().__init__(dict(points=P, weights=weights, t=t, comb=True, comb_scale=1.0, snap=is_exact_array(P)))
+        super().__init__(
+            dict(points=P, weights=weights, t=t, comb=True, comb_scale=1.0, snap=is_exact_array(P))
+        )
 
     def _normalize(self, name, value, state):
         if name == "weights":
             if value is None:
                 return None
-            return as_weights(value, len(as_planar(state["points"], min_points=2)), rule="positive")
+            return as_weights(
+                value, len(as_planar(state["points"], min_points=2)), rule="positive"
+            )
         if name == "t":
             v = as_param(value, "t")
             if not 0 <= v <= 1:
@@ -52,7 +55,8 @@ class DerivativeExplorer(PointsExplorer):
     def _adjust(self, state, changed):
         if state["weights"] is not None and len(state["weights"]) != len(state["points"]):
             raise ValueError(
-                f"weights must have one weight per control point: expected {len(state['points'])}, got {len(state['weights'])}."
+                "weights must have one weight per control "
+                f"point: expected {len(state['points'])}, got {len(state['weights'])}."
             )
         return state
 
@@ -81,16 +85,25 @@ class DerivativeExplorer(PointsExplorer):
             d["comb_base"] = size / 5 / top if top > 0 else 1.0
             d["comb_ts"] = cts
         else:
-            for k in ("samples", "hodograph_points", "hodograph", "comb_base", "comb_ts", "comb_unit"):
+            for k in (
+                "samples",
+                "hodograph_points",
+                "hodograph",
+                "comb_base",
+                "comb_ts",
+                "comb_unit",
+            ):
                 d[k] = self._derived[k]
         if {"points", "weights", "comb_scale"} & changed or "comb" not in self._derived:
-            # a tooth is C - s kappa N, linear in s: scale the teeth of s = 1 rather than compute again
+            # a tooth is C - s kappa N, linear in s: scale the teeth of s = 1 rather than compute
+            # again
             feet, tips, kappa = d["comb_unit"]
             s = d["comb_base"] * float(state["comb_scale"])
             d["comb"] = (feet, feet + s * (tips - feet), kappa)
         else:
             d["comb"] = self._derived["comb"]
-        # the curvature is printed as a decimal: its exact value (a square root) is slow to simplify
+        # the curvature is printed as a decimal: its exact value (a square root) is slow to
+        # simplify
         if w is None:
             d["point"] = bezier.de_casteljau(P, t)
             d["velocity"] = bezier.derivative(P, t, 1)
@@ -109,8 +122,12 @@ class DerivativeExplorer(PointsExplorer):
         return d
 
     def _public(self, d):
-        return {"point": d["point"], "velocity": d["velocity"], "curvature": d["curvature"],
-                "hodograph_points": d["hodograph_points"]}
+        return {
+            "point": d["point"],
+            "velocity": d["velocity"],
+            "curvature": d["curvature"],
+            "hodograph_points": d["hodograph_points"],
+        }
 
     def _build(self):
         from matplotlib.collections import LineCollection
@@ -123,31 +140,57 @@ class DerivativeExplorer(PointsExplorer):
             self._add_grid(a, label)
         A, pal = self.artists, plotting.PALETTE
         A["comb"] = ax.add_collection(LineCollection([], **plotting.style("comb")))
-        A["comb_envelope"], = ax.plot([], [], **plotting.style("comb_envelope"))
-        A["curve"], = ax.plot([], [], **plotting.style("curve"))
+        (A["comb_envelope"],) = ax.plot([], [], **plotting.style("comb_envelope"))
+        (A["curve"],) = ax.plot([], [], **plotting.style("curve"))
         self._polygon_artist(ax)
-        A["point"], = ax.plot([], [], **plotting.style("point"))
+        (A["point"],) = ax.plot([], [], **plotting.style("point"))
         # arrows as bare arrow patches: an annotation's arrow is also clipped against the box of
         # its (empty) text at every draw, twice the cost
-        arrow = dict(arrowstyle="-|>", mutation_scale=10, color=pal["vermillion"], lw=2, shrinkA=0, shrinkB=0, zorder=7)
+        arrow = dict(
+            arrowstyle="-|>",
+            mutation_scale=10,
+            color=pal["vermillion"],
+            lw=2,
+            shrinkA=0,
+            shrinkB=0,
+            zorder=7,
+        )
         A["tangent"] = ax.add_patch(FancyArrowPatch((0, 0), (0, 0), **arrow))
-        A["hodograph"], = hx.plot([], [], **plotting.style("curve"))
-        A["hodograph_polygon"], = hx.plot([], [], **plotting.style("polygon"))
-        A["origin"], = hx.plot([0], [0], marker="+", ms=14, color="black", ls="")
-        A["hodograph_point"], = hx.plot([], [], **plotting.style("point"))
+        (A["hodograph"],) = hx.plot([], [], **plotting.style("curve"))
+        (A["hodograph_polygon"],) = hx.plot([], [], **plotting.style("polygon"))
+        (A["origin"],) = hx.plot([0], [0], marker="+", ms=14, color="black", ls="")
+        (A["hodograph_point"],) = hx.plot([], [], **plotting.style("point"))
         A["velocity"] = hx.add_patch(FancyArrowPatch((0, 0), (0, 0), **arrow))
-        self._set_legend([("curve / hodograph", pal["blue"], False), ("control polygons (drag left)", pal["grey"], True),
-                          ("tangent C'(t)/n and C'(t)", pal["vermillion"], False),
-                          ("curvature comb", pal["purple"], False)])
+        self._set_legend(
+            [
+                ("curve / hodograph", pal["blue"], False),
+                ("control polygons (drag left)", pal["grey"], True),
+                ("tangent C'(t)/n and C'(t)", pal["vermillion"], False),
+                ("curvature comb", pal["purple"], False),
+            ]
+        )
         self._slider("t", 0.0, 1.0, 0.01, "t", cls="explorer-main-slider")
         self._play()
         self._checkbox("comb", "curvature comb")
         import ipywidgets as W
 
-        cs = W.FloatLogSlider(value=1.0, base=10, min=-1, max=1, step=0.05, description="comb size",
-                              layout=W.Layout(width="300px"))
-        cs.observe(lambda ch: None if within_half_step(self._state["comb_scale"], ch["new"], cs.step, log=True)
-                   else self._from_control(comb_scale=float(ch["new"])), "value")
+        cs = W.FloatLogSlider(
+            value=1.0,
+            base=10,
+            min=-1,
+            max=1,
+            step=0.05,
+            description="comb size",
+            layout=W.Layout(width="300px"),
+        )
+        cs.observe(
+            lambda ch: (
+                None
+                if within_half_step(self._state["comb_scale"], ch["new"], cs.step, log=True)
+                else self._from_control(comb_scale=float(ch["new"]))
+            ),
+            "value",
+        )
         self.controls["comb_scale"] = cs
         self._checkbox("snap", "snap to grid")
 
@@ -195,17 +238,26 @@ class DerivativeExplorer(PointsExplorer):
         if k is None:
             ktext = "undefined (C'(t) = 0)"
         elif is_exact_value(k):
-            ktext = f"{value_text(k, True)} ≈ {float(k):.4g}" if not isinstance(k, sympy.Rational) else value_text(k, True)
+            ktext = (
+                f"{value_text(k, True)} ≈ {float(k):.4g}"
+                if not isinstance(k, sympy.Rational)
+                else value_text(k, True)
+            )
         else:
             ktext = f"{float(k):.4g}"
         kind = "rational" if s["weights"] is not None else "polynomial"
-        self._show_readout((
-            f"<div style='font-family:sans-serif;font-size:13px'>{kind} curve of degree {d['degree']}, "
-            f"t = {esc(value_text(s['t']))}<br>C(t) = <b class='explorer-point'>{esc(value_text(d['point'], exact))}</b>"
-            f"{esc(approx_text(d['point'], exact))}"
-            f"<br>C'(t) = <b>{esc(value_text(d['velocity'], exact))}</b> (drawn as C'(t)/{n} on the curve)"
-            f"<br>κ(t) = {esc(ktext)}</div>"
-        ))
+        self._show_readout(
+            (
+                f"<div style='font-family:sans-serif;font-size:13px'>{kind} "
+                f"curve of degree {d['degree']}, "
+                f"t = {esc(value_text(s['t']))}<br>C(t) "
+                f"= <b class='explorer-point'>{esc(value_text(d['point'], exact))}</b>"
+                f"{esc(approx_text(d['point'], exact))}"
+                f"<br>C'(t) = <b>{esc(value_text(d['velocity'], exact))}</b> "
+                f"(drawn as C'(t)/{n} on the curve)"
+                f"<br>κ(t) = {esc(ktext)}</div>"
+            )
+        )
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -228,7 +280,8 @@ def derivative_explorer(points=None, weights=None, t=0.3):
     comes from :func:`course_lib.rational.rational_derivatives` (Bensid théorème 3.1); its
     hodograph is not a Bézier curve of degree n - 1, so only its curve is drawn. The readout prints
     :math:`C(t)` and :math:`C'(t)`, exactly for exact input, and :math:`\kappa(t)` as a decimal
-    (:func:`course_lib.bezier.curvature`, :func:`course_lib.rational.rational_curvature` on the float
+    (:func:`course_lib.bezier.curvature`, :func:`course_lib.rational.rational_curvature` on the
+    float
     points: the exact value is a square root that is slow to simplify at every frame; call those
     functions with exact input to get it).
 

@@ -1,5 +1,4 @@
-"""3. The degree elevation explorer.
-"""
+"""3. The degree elevation explorer."""
 
 from __future__ import annotations
 
@@ -51,11 +50,16 @@ class ElevationExplorer(PointsExplorer):
         geometry_axes(ax)
         self._add_grid(ax)
         A, pal = self.artists, plotting.PALETTE
-        A["curve"], = ax.plot([], [], **plotting.style("curve"))
+        (A["curve"],) = ax.plot([], [], **plotting.style("curve"))
         self._polygon_artist(ax)
-        A["elevated"], = ax.plot([], [], **plotting.style("new_polygon"))
-        self._set_legend([("curve", pal["blue"], False), ("control polygon (drag)", pal["grey"], True),
-                          ("elevated polygon", pal["green"], False)])
+        (A["elevated"],) = ax.plot([], [], **plotting.style("new_polygon"))
+        self._set_legend(
+            [
+                ("curve", pal["blue"], False),
+                ("control polygon (drag)", pal["grey"], True),
+                ("elevated polygon", pal["green"], False),
+            ]
+        )
         self._int_slider("times", 0, self.max_times, "elevations", cls="explorer-main-slider")
         self._play(steps=self.max_times)
         self._checkbox("snap", "snap to grid")
@@ -80,12 +84,16 @@ class ElevationExplorer(PointsExplorer):
         E = to_float(d["elevated"])
         A["elevated"].set_data(E[:, 0], E[:, 1])
         n = len(P) - 1
-        self._show_readout((
-            f"<div style='font-family:sans-serif'>degree {n} elevated {s['times']} time(s) to degree "
-            f"<b class='explorer-point'>{n + s['times']}</b></div>"
-            "<div style='max-height:300px;overflow:auto;font-family:monospace;font-size:12px'>"
-            + self._points_readout(d["elevated"], "P*").replace(", P*", "<br>P*") + "</div>"
-        ))
+        self._show_readout(
+            (
+                "<div style='font-family:sans-serif'>degree "
+                f"{n} elevated {s['times']} time(s) to degree "
+                f"<b class='explorer-point'>{n + s['times']}</b></div>"
+                "<div style='max-height:300px;overflow:auto;font-family:monospace;font-size:12px'>"
+                + self._points_readout(d["elevated"], "P*").replace(", P*", "<br>P*")
+                + "</div>"
+            )
+        )
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -101,7 +109,8 @@ class ElevationExplorer(PointsExplorer):
 
 
 def elevation_explorer(points=None, times=0):
-    r"""Explore degree elevation :math:`P_i^* = \frac{i}{n+1}P_{i-1} + \left(1 - \frac{i}{n+1}\right)P_i`.
+    r"""Explore degree elevation :math:`P_i^* = \frac{i}{n+1}P_{i-1} + \left(1 -
+    \frac{i}{n+1}\right)P_i`.
 
     The slider elevates the degree 0 to 12 times (:func:`course_lib.bezier.elevate`); the play
     button steps through the elevations and shows the polygon converging to the curve (Notes §2.3,

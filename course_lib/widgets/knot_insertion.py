@@ -1,5 +1,4 @@
-"""8. The knot insertion explorer (Boehm).
-"""
+"""8. The knot insertion explorer (Boehm)."""
 
 from __future__ import annotations
 
@@ -29,7 +28,9 @@ class KnotInsertionExplorer(SplineExplorer):
             a, b = bspline.domain(U, d)
             t = a + (b - a) / 2
         self._snap = self._snap_for(P)
-        super().__init__(dict(points=P, knots=U, degree=d, value=t, times=1, snap=is_exact_array(P)))
+        super().__init__(
+            dict(points=P, knots=U, degree=d, value=t, times=1, snap=is_exact_array(P))
+        )
 
     def _normalize(self, name, value, state):
         if name == "times":
@@ -54,14 +55,21 @@ class KnotInsertionExplorer(SplineExplorer):
         d["times_used"] = times
         newP, newU = bspline.insert_knot(P, U, dg, u, times)
         d["new_points"], d["new_knots"] = newP, newU
-        d["new_samples"] = plotting.bspline_samples(newP, newU, dg, CURVE_SAMPLES)[1] if times else d["samples"]
+        d["new_samples"] = (
+            plotting.bspline_samples(newP, newU, dg, CURVE_SAMPLES)[1] if times else d["samples"]
+        )
         d["on_curve"] = plotting.point_on_curve_index(newU, dg, u)
         d["point"] = bspline.de_boor(P, U, dg, u)
         return d
 
     def _public(self, d):
-        return {"new_points": d["new_points"], "new_knots": d["new_knots"], "on_curve": d["on_curve"],
-                "times_used": d["times_used"], "point": d["point"]}
+        return {
+            "new_points": d["new_points"],
+            "new_knots": d["new_knots"],
+            "on_curve": d["on_curve"],
+            "times_used": d["times_used"],
+            "point": d["point"],
+        }
 
     def insert(self):
         """Make the previewed insertion permanent (the new polygon becomes the current one)."""
@@ -74,28 +82,43 @@ class KnotInsertionExplorer(SplineExplorer):
         geometry_axes(ax)
         self._add_grid(ax)
         A, pal = self.artists, plotting.PALETTE
-        A["curve"], = ax.plot([], [], **plotting.style("curve"))
-        A["new_curve"], = ax.plot([], [], color=pal["green"], lw=1.2, ls="--", zorder=4)
+        (A["curve"],) = ax.plot([], [], **plotting.style("curve"))
+        (A["new_curve"],) = ax.plot([], [], color=pal["green"], lw=1.2, ls="--", zorder=4)
         self._polygon_artist(ax)
-        A["new_polygon"], = ax.plot([], [], **plotting.style("new_polygon"))
-        A["point"], = ax.plot([], [], **plotting.style("point", ms=7, color=pal["black"]))
-        A["on_curve"], = ax.plot([], [], **plotting.style("highlight"))
-        self._set_legend([("curve (before and after)", pal["blue"], False),
-                          ("control polygon (drag)", pal["grey"], True),
-                          ("polygon after insertion", pal["green"], False),
-                          ("B(u)", pal["black"], False),
-                          ("control point on the curve (star)", pal["vermillion"], False)])
+        (A["new_polygon"],) = ax.plot([], [], **plotting.style("new_polygon"))
+        (A["point"],) = ax.plot([], [], **plotting.style("point", ms=7, color=pal["black"]))
+        (A["on_curve"],) = ax.plot([], [], **plotting.style("highlight"))
+        self._set_legend(
+            [
+                ("curve (before and after)", pal["blue"], False),
+                ("control polygon (drag)", pal["grey"], True),
+                ("polygon after insertion", pal["green"], False),
+                ("B(u)", pal["black"], False),
+                ("control point on the curve (star)", pal["vermillion"], False),
+            ]
+        )
         import ipywidgets as W
 
         a, b = (float(v) for v in bspline.domain(self._state["knots"], self._state["degree"]))
-        self._slider("value", a, b, self._domain_slider_step(), "knot u", cls="explorer-main-slider")
+        self._slider(
+            "value", a, b, self._domain_slider_step(), "knot u", cls="explorer-main-slider"
+        )
         self._play()
-        times = W.BoundedIntText(value=1, min=1, max=self._state["degree"] + 1, description="times",
-                                 layout=W.Layout(width="140px"))
+        times = W.BoundedIntText(
+            value=1,
+            min=1,
+            max=self._state["degree"] + 1,
+            description="times",
+            layout=W.Layout(width="140px"),
+        )
         times.observe(lambda ch: self._from_control(times=int(ch["new"])), "value")
         self.controls["times"] = times
-        btn = W.Button(description="insert", icon="plus", tooltip="make the insertion permanent",
-                       layout=W.Layout(width="auto"))
+        btn = W.Button(
+            description="insert",
+            icon="plus",
+            tooltip="make the insertion permanent",
+            layout=W.Layout(width="auto"),
+        )
         btn.add_class("explorer-insert")
         btn.on_click(lambda _b: self._button_insert())
         self.insert_button = btn
@@ -109,10 +132,22 @@ class KnotInsertionExplorer(SplineExplorer):
 
     def _control_rows(self):
         c = self.controls
-        return [[c["value"], c["play"], self.reset_button], [c["times"], self.insert_button, c["snap"]]]
+        return [
+            [c["value"], c["play"], self.reset_button],
+            [c["times"], self.insert_button, c["snap"]],
+        ]
 
     def _views(self):
-        return [(self.ax, [to_float(self._state["points"]), to_float(self._derived["new_points"]), self._derived["samples"]])]
+        return [
+            (
+                self.ax,
+                [
+                    to_float(self._state["points"]),
+                    to_float(self._derived["new_points"]),
+                    self._derived["samples"],
+                ],
+            )
+        ]
 
     def _after_change(self, changed):
         self._refit(changed, ("points", "knots", "degree"))
@@ -120,9 +155,12 @@ class KnotInsertionExplorer(SplineExplorer):
     def _note(self):
         d = self._derived
         if d["times_used"] < self._state["times"]:
-            return (f"<div style='color:#D55E00;font-family:sans-serif'>u already has multiplicity "
-                    f"{d['multiplicity_before']}: it can be inserted at most {d['times_used']} more time(s) "
-                    f"(multiplicity ≤ degree + 1).</div>")
+            return (
+                f"<div style='color:#D55E00;font-family:sans-serif'>u already has multiplicity "
+                f"{d['multiplicity_before']}: it can be "
+                f"inserted at most {d['times_used']} more time(s) "
+                f"(multiplicity ≤ degree + 1).</div>"
+            )
         return ""
 
     def _draw(self, changed):
@@ -157,15 +195,24 @@ class KnotInsertionExplorer(SplineExplorer):
         p_after = d["multiplicity_before"] + d["times_used"]
         note = ""
         if k is not None:
-            note = (f"<br><span class='explorer-on-curve' style='color:#D55E00'>u has multiplicity {p_after} ≥ d = "
-                    f"{s['degree']}: b̂<sub>{k}</sub> = B(u) lies on the curve.</span>")
-        self._show_readout((
-            f"<div style='font-family:sans-serif;font-size:13px'>insert u = {esc(value_text(s['value']))}, "
-            f"{d['times_used']} time(s); B(u) = <b class='explorer-point'>{esc(value_text(d['point'], exact))}</b>"
-            f"{esc(approx_text(d['point'], exact))}{note}<br>"
-            f"new knots ({esc(', '.join(value_text(v) for v in U))})</div>"
-            "<div style='font-family:monospace;font-size:12px;max-height:260px;overflow:auto'>" + "<br>".join(items) + "</div>"
-        ))
+            note = (
+                "<br><span class='explorer-on-curve' style='color:#D55E00'>u "
+                f"has multiplicity {p_after} ≥ d = "
+                f"{s['degree']}: b̂<sub>{k}</sub> = B(u) lies on the curve.</span>"
+            )
+        self._show_readout(
+            (
+                "<div style='font-family:sans-serif;font-size:13px'>insert "
+                f"u = {esc(value_text(s['value']))}, "
+                f"{d['times_used']} time(s); B(u) = <b class='explorer-point'>"
+                f"{esc(value_text(d['point'], exact))}</b>"
+                f"{esc(approx_text(d['point'], exact))}{note}<br>"
+                f"new knots ({esc(', '.join(value_text(v) for v in U))})</div>"
+                "<div style='font-family:monospace;font-size:12px;max-height:260px;overflow:auto'>"
+                + "<br>".join(items)
+                + "</div>"
+            )
+        )
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -179,7 +226,6 @@ class KnotInsertionExplorer(SplineExplorer):
         self._sync_play()
 
 
-
 def knot_insertion_explorer(points=None, knots=None, degree=3, t=None):
     r"""Explore knot insertion (Boehm): a new knot, one more control point, the same curve.
 
@@ -187,7 +233,8 @@ def knot_insertion_explorer(points=None, knots=None, degree=3, t=None):
     (:func:`course_lib.bspline.insert_knot`): the old control polygon (dashed), the new one (green)
     and the curve before and after (drawn twice: they coincide). New control points are printed in
     bold. When u reaches multiplicity :math:`d` a control point lands on the curve
-    (:func:`course_lib.plotting.point_on_curve_index`); it is starred. The *insert* button makes the
+    (:func:`course_lib.plotting.point_on_curve_index`); it is starred. The *insert* button makes
+    the
     insertion permanent so that knots can be inserted one after another; the multiplicity never
     exceeds :math:`d + 1`. Bensid théorème 5.1, exemple 5.4.
 

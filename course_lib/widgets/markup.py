@@ -29,7 +29,7 @@ def value_text(x, exact=None) -> str:
 
 
 def approx_text(x, exact) -> str:
-    """" ≈ decimals" after a long exact value (empty otherwise)."""
+    """ " ≈ decimals" after a long exact value (empty otherwise)."""
     if not exact:
         return ""
     text = fmt(x)
@@ -47,14 +47,23 @@ def esc(x) -> str:
 
 def html_table(rows, header=None, caption=None):
     """Small HTML table (cells are already-escaped HTML)."""
-    out = ['<table class="explorer-table" style="border-collapse:collapse;font-size:12px;font-family:monospace">']
+    out = [
+        '<table class="explorer-table" '
+        'style="border-collapse:collapse;font-size:12px;font-family:monospace">'
+    ]
     if caption:
         out.append(f'<caption style="text-align:left;font-family:sans-serif">{caption}</caption>')
     if header:
-        cells = "".join(f'<th style="padding:2px 6px;border-bottom:1px solid #999">{h}</th>' for h in header)
+        cells = "".join(
+            f'<th style="padding:2px 6px;border-bottom:1px solid #999">{h}</th>' for h in header
+        )
         out.append(f"<tr>{cells}</tr>")
     for row in rows:
-        out.append("<tr>" + "".join(f'<td style="padding:2px 6px;vertical-align:top">{c}</td>' for c in row) + "</tr>")
+        out.append(
+            "<tr>"
+            + "".join(f'<td style="padding:2px 6px;vertical-align:top">{c}</td>' for c in row)
+            + "</tr>"
+        )
     out.append("</table>")
     return "".join(out)
 
@@ -63,5 +72,9 @@ def html_legend(items):
     spans = []
     for label, color, dash in items:
         line = "┅┅" if dash else "━━"
-        spans.append(f'<span style="color:{color};font-weight:bold">{line}</span>&nbsp;{esc(label)}')
-    return '<div style="font-size:12px;font-family:sans-serif">' + " &nbsp; ".join(spans) + "</div>"
+        spans.append(
+            f'<span style="color:{color};font-weight:bold">{line}</span>&nbsp;{esc(label)}'
+        )
+    return (
+        '<div style="font-size:12px;font-family:sans-serif">' + " &nbsp; ".join(spans) + "</div>"
+    )

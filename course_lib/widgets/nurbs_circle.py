@@ -1,5 +1,4 @@
-"""9. The NURBS circle explorer.
-"""
+"""9. The NURBS circle explorer."""
 
 from __future__ import annotations
 
@@ -25,8 +24,17 @@ class NurbsExplorer(PointsExplorer):
     def __init__(self, kind="seven"):
         P, w, U, d = nurbs.circle(kind=kind)
         self._snap = self._snap_for(P)
-        super().__init__(dict(kind=kind, points=P, weights=w, knots=U, degree=d, t=sympy.Rational(1, 8),
-                              snap=True))
+        super().__init__(
+            dict(
+                kind=kind,
+                points=P,
+                weights=w,
+                knots=U,
+                degree=d,
+                t=sympy.Rational(1, 8),
+                snap=True,
+            )
+        )
 
     def _normalize(self, name, value, state):
         if name == "kind":
@@ -49,13 +57,20 @@ class NurbsExplorer(PointsExplorer):
             state.update(points=P, weights=w, knots=U, degree=d)
         if len(state["weights"]) != len(state["points"]):
             raise ValueError(
-                f"weights must have one weight per control point: expected {len(state['points'])}, got {len(state['weights'])}."
+                "weights must have one weight per control "
+                f"point: expected {len(state['points'])}, got {len(state['weights'])}."
             )
         bspline.validate_knots(state["knots"], state["degree"], len(state["points"]))
         return state
 
     def _compute(self, state, changed):
-        P, w, U, dg, t = state["points"], state["weights"], state["knots"], state["degree"], state["t"]
+        P, w, U, dg, t = (
+            state["points"],
+            state["weights"],
+            state["knots"],
+            state["degree"],
+            state["t"],
+        )
         d = {"samples": plotting.nurbs_samples(P, w, U, dg, CURVE_SAMPLES)[1]}
         d["point"] = nurbs.de_boor(P, w, U, dg, t)
         return d
@@ -70,12 +85,20 @@ class NurbsExplorer(PointsExplorer):
         self._add_grid(ax)
         A, pal = self.artists, plotting.PALETTE
         phi = np.linspace(0, 2 * np.pi, 241)
-        A["unit_circle"], = ax.plot(np.cos(phi), np.sin(phi), **plotting.style("reference", lw=1.6))
-        A["curve"], = ax.plot([], [], **plotting.style("curve"))
+        (A["unit_circle"],) = ax.plot(
+            np.cos(phi), np.sin(phi), **plotting.style("reference", lw=1.6)
+        )
+        (A["curve"],) = ax.plot([], [], **plotting.style("curve"))
         self._polygon_artist(ax)
-        A["point"], = ax.plot([], [], **plotting.style("point"))
-        self._set_legend([("NURBS curve", pal["blue"], False), ("control polygon (drag)", pal["grey"], True),
-                          ("unit circle", pal["grey"], True), ("B(t)", pal["vermillion"], False)])
+        (A["point"],) = ax.plot([], [], **plotting.style("point"))
+        self._set_legend(
+            [
+                ("NURBS curve", pal["blue"], False),
+                ("control polygon (drag)", pal["grey"], True),
+                ("unit circle", pal["grey"], True),
+                ("B(t)", pal["vermillion"], False),
+            ]
+        )
         import ipywidgets as W
 
         self.weight_box = W.VBox([])
@@ -83,8 +106,12 @@ class NurbsExplorer(PointsExplorer):
         self._rebuild_weight_sliders()
         self._slider("t", 0.0, 1.0, 0.005, "t", cls="explorer-main-slider")
         self._play(steps=200)
-        kind = W.Dropdown(options=[("7 points", "seven"), ("9 points", "nine")], value=self._state["kind"],
-                          description="circle", layout=W.Layout(width="200px"))
+        kind = W.Dropdown(
+            options=[("7 points", "seven"), ("9 points", "nine")],
+            value=self._state["kind"],
+            description="circle",
+            layout=W.Layout(width="200px"),
+        )
         kind.observe(lambda ch: self._from_control(kind=ch["new"]), "value")
         self.controls["kind"] = kind
         self._checkbox("snap", "snap to grid")
@@ -94,8 +121,15 @@ class NurbsExplorer(PointsExplorer):
 
         sliders = []
         for i in range(len(self._state["weights"])):
-            s = W.FloatSlider(value=1.0, min=0.05, max=3.0, step=0.01, description=f"w{i}", readout_format=".3f",
-                              layout=W.Layout(width="300px"))
+            s = W.FloatSlider(
+                value=1.0,
+                min=0.05,
+                max=3.0,
+                step=0.01,
+                description=f"w{i}",
+                readout_format=".3f",
+                layout=W.Layout(width="300px"),
+            )
             s.observe(lambda ch, i=i: self._weight_moved(i, ch["new"]), "value")
             sliders.append(s)
         self._weight_sliders = sliders
@@ -145,15 +179,25 @@ class NurbsExplorer(PointsExplorer):
         else:
             radius2 = float(ptf @ ptf)
         wexact = is_exact_array(s["weights"])
-        rows = [[f"w<sub>{i}</sub>", esc(value_text(v, wexact)), esc(value_text(p, is_exact_array(s['points'])))]
-                for i, (v, p) in enumerate(zip(s["weights"], s["points"]))]
-        self._show_readout((
-            f"<div style='font-family:sans-serif;font-size:13px'>t = {esc(value_text(s['t']))}: "
-            f"B(t) = <b class='explorer-point'>{esc(value_text(pt, exact))}</b>{esc(approx_text(pt, exact))}, "
-            f"x² + y² = {esc(value_text(radius2, exact))}<br>"
-            f"knots ({esc(', '.join(value_text(v) for v in s['knots']))}), degree {s['degree']}</div>"
-            + html_table(rows, header=["", "weight", "point"])
-        ))
+        rows = [
+            [
+                f"w<sub>{i}</sub>",
+                esc(value_text(v, wexact)),
+                esc(value_text(p, is_exact_array(s["points"]))),
+            ]
+            for i, (v, p) in enumerate(zip(s["weights"], s["points"]))
+        ]
+        self._show_readout(
+            (
+                "<div style='font-family:sans-serif;font-size:13px'>t "
+                f"= {esc(value_text(s['t']))}: "
+                f"B(t) = <b class='explorer-point'>{esc(value_text(pt, exact))}</b>"
+                f"{esc(approx_text(pt, exact))}, "
+                f"x² + y² = {esc(value_text(radius2, exact))}<br>"
+                f"knots ({esc(', '.join(value_text(v) for v in s['knots']))}), "
+                f"degree {s['degree']}</div>" + html_table(rows, header=["", "weight", "point"])
+            )
+        )
 
     def _sync_controls(self):
         c, s = self.controls, self._state

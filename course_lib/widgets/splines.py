@@ -1,4 +1,5 @@
-"""What the de Boor and knot insertion explorers share: the default spline of the texts for a degree,
+"""What the de Boor and knot insertion explorers share: the default spline of the texts for a
+degree,
 and :class:`SplineExplorer`.
 """
 
@@ -27,7 +28,10 @@ def default_spline(points, knots, degree, t, two, three):
         U = Q(list(U))
         return P, U, d, (t0 if t is None else t)
     if points is None:
-        raise TypeError("Give the control points together with the knots (or neither, for the default example).")
+        raise TypeError(
+            "Give the control points together with the "
+            "knots (or neither, for the default example)."
+        )
     P = as_planar(points, min_points=d + 1)
     U = bspline.clamped_knots(len(P), d) if knots is None else knots
     return P, U, d, t

@@ -1,5 +1,4 @@
-"""2. The subdivision explorer.
-"""
+"""2. The subdivision explorer."""
 
 from __future__ import annotations
 
@@ -31,12 +30,17 @@ class SubdivisionExplorer(PointsExplorer):
         if name == "tau":
             v = as_param(value, "tau")
             if not 0 <= v <= 1:
-                raise ValueError(f"tau must lie in [0, 1] to split the curve into two pieces; got {value_text(v)}.")
+                raise ValueError(
+                    "tau must lie in [0, 1] to split the "
+                    f"curve into two pieces; got {value_text(v)}."
+                )
             return v
         if name == "depth":
             k = as_count(value, "depth")
             if k > self.max_depth:
-                raise ValueError(f"depth must be at most {self.max_depth} (2^(depth+1) polygons); got {k}.")
+                raise ValueError(
+                    f"depth must be at most {self.max_depth} (2^(depth+1) polygons); got {k}."
+                )
             return k
         return self._normalize_common(name, value, state)
 
@@ -54,7 +58,11 @@ class SubdivisionExplorer(PointsExplorer):
         return d
 
     def _public(self, d):
-        return {"left": d["left"], "right": d["right"], "polygons": len(d["left_pieces"]) + len(d["right_pieces"])}
+        return {
+            "left": d["left"],
+            "right": d["right"],
+            "polygons": len(d["left_pieces"]) + len(d["right_pieces"]),
+        }
 
     def _build(self):
         from matplotlib.collections import LineCollection
@@ -64,20 +72,45 @@ class SubdivisionExplorer(PointsExplorer):
         geometry_axes(ax)
         self._add_grid(ax)
         A, pal = self.artists, plotting.PALETTE
-        A["curve"], = ax.plot([], [], **plotting.style("curve"))
+        (A["curve"],) = ax.plot([], [], **plotting.style("curve"))
         self._polygon_artist(ax)
         A["left"] = ax.add_collection(LineCollection([], color=pal["orange"], lw=1.6, zorder=6))
         A["right"] = ax.add_collection(LineCollection([], color=pal["sky"], lw=1.6, zorder=6))
         # points of one colour as a line's markers, not a scatter: before it draws, a scatter of
-        # one marker measures the marker's outline (Path.get_extents through every Bezier segment of
+        # one marker measures the marker's outline (Path.get_extents through every Bezier segment
+        # of
         # a circle), 1.7 ms a frame; a line stamps its marker without that
-        A["left_points"], = ax.plot([], [], ls="", marker="o", ms=np.sqrt(22), mfc=pal["orange"], mec="black",
-                                    mew=0.5, zorder=7)
-        A["right_points"], = ax.plot([], [], ls="", marker="s", ms=np.sqrt(22), mfc=pal["sky"], mec="black",
-                                     mew=0.5, zorder=7)
-        A["split"], = ax.plot([], [], **plotting.style("point"))
-        self._set_legend([("curve", pal["blue"], False), ("control polygon (drag)", pal["grey"], True),
-                          ("left part [0, τ]", pal["orange"], False), ("right part [τ, 1]", pal["sky"], False)])
+        (A["left_points"],) = ax.plot(
+            [],
+            [],
+            ls="",
+            marker="o",
+            ms=np.sqrt(22),
+            mfc=pal["orange"],
+            mec="black",
+            mew=0.5,
+            zorder=7,
+        )
+        (A["right_points"],) = ax.plot(
+            [],
+            [],
+            ls="",
+            marker="s",
+            ms=np.sqrt(22),
+            mfc=pal["sky"],
+            mec="black",
+            mew=0.5,
+            zorder=7,
+        )
+        (A["split"],) = ax.plot([], [], **plotting.style("point"))
+        self._set_legend(
+            [
+                ("curve", pal["blue"], False),
+                ("control polygon (drag)", pal["grey"], True),
+                ("left part [0, τ]", pal["orange"], False),
+                ("right part [τ, 1]", pal["sky"], False),
+            ]
+        )
         self._slider("tau", 0.0, 1.0, 0.01, "τ", cls="explorer-main-slider")
         self._play()
         self._int_slider("depth", 0, self.max_depth, "depth")
@@ -109,13 +142,22 @@ class SubdivisionExplorer(PointsExplorer):
         A["split"].set_data([split[0]], [split[1]])
         exact = is_exact_array(d["left"])
         count = len(d["left_pieces"]) + len(d["right_pieces"])
-        self._show_readout((
-            f"<div style='font-family:sans-serif'>τ = {esc(value_text(s['tau']))}, depth {s['depth']}: "
-            f"{count} polygons<br>split point C(τ) = <b class='explorer-point'>{esc(value_text(d['right'][0], exact))}</b>"
-            f"{esc(approx_text(d['right'][0], exact))}</div>"
-            + html_table([["left", esc(value_text(d["left"], exact))], ["right", esc(value_text(d["right"], exact))]],
-                     caption="control points of the two halves")
-        ))
+        self._show_readout(
+            (
+                "<div style='font-family:sans-serif'>τ "
+                f"= {esc(value_text(s['tau']))}, depth {s['depth']}: "
+                f"{count} polygons<br>split point C(τ) = "
+                f"<b class='explorer-point'>{esc(value_text(d['right'][0], exact))}</b>"
+                f"{esc(approx_text(d['right'][0], exact))}</div>"
+                + html_table(
+                    [
+                        ["left", esc(value_text(d["left"], exact))],
+                        ["right", esc(value_text(d["right"], exact))],
+                    ],
+                    caption="control points of the two halves",
+                )
+            )
+        )
 
     def _sync_controls(self):
         c, s = self.controls, self._state
@@ -145,7 +187,8 @@ def subdivision_explorer(points=None, tau=0.5, depth=0):
     Returns
     -------
     SubdivisionExplorer
-        State entries ``points``, ``tau``, ``depth``, ``snap``; ``state()`` adds ``left``, ``right``
+        State entries ``points``, ``tau``, ``depth``, ``snap``; ``state()`` adds ``left``,
+        ``right``
         and ``polygons``.
 
     Raises

@@ -38,7 +38,8 @@ def within_half_step(current, value, step, log=False):
 
 
 def as_param(value, name):
-    """A parameter of an explorer: a float is read as the decimal it shows (0.3 -> 3/10), like a slider."""
+    """A parameter of an explorer: a float is read as the decimal it shows (0.3 -> 3/10), like a
+    slider."""
     v = as_scalar(value, name)
     return Q(v) if isinstance(v, float) else v
 
@@ -49,7 +50,12 @@ def copy_state(state):
 
 def same_value(a, b) -> bool:
     if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
-        return isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and a.shape == b.shape and bool(np.all(a == b))
+        return (
+            isinstance(a, np.ndarray)
+            and isinstance(b, np.ndarray)
+            and a.shape == b.shape
+            and bool(np.all(a == b))
+        )
     return a == b
 
 
@@ -62,7 +68,10 @@ def as_bool(value, name):
 def as_planar(points, name="points", min_points=1):
     P = as_points(points, name, min_points=min_points)
     if P.ndim != 2 or P.shape[1] != 2:
-        raise ValueError(f"{name} must be points of the plane (2 coordinates each) to be explored; got shape {P.shape}.")
+        raise ValueError(
+            f"{name} must be points of the plane (2 coordinates "
+            f"each) to be explored; got shape {P.shape}."
+        )
     return P
 
 
@@ -105,14 +114,25 @@ def parse_knots(text):
     """
     if not isinstance(text, str):
         raise TypeError(f"knot text must be a string; got {type(text).__name__}.")
-    cleaned = text.replace("[", " ").replace("]", " ").replace("(", " ").replace(")", " ").replace(";", ",")
+    cleaned = (
+        text.replace("[", " ")
+        .replace("]", " ")
+        .replace("(", " ")
+        .replace(")", " ")
+        .replace(";", ",")
+    )
     entries = [e for chunk in cleaned.split(",") for e in chunk.split()]
     if not entries:
-        raise ValueError("A knot vector needs at least two numbers separated by commas or spaces; got an empty text.")
+        raise ValueError(
+            "A knot vector needs at least two numbers "
+            "separated by commas or spaces; got an empty text."
+        )
     values = []
     for i, e in enumerate(entries):
         try:
             values.append(Q(e))
         except ValueError:
-            raise ValueError(f"Knot {i} must be a number such as 2, 1/3 or 2.5; got {e!r}.") from None
+            raise ValueError(
+                f"Knot {i} must be a number such as 2, 1/3 or 2.5; got {e!r}."
+            ) from None
     return bspline.validate_knots(values)

@@ -1,5 +1,4 @@
-"""5. The weights explorer of a rational Bézier curve.
-"""
+"""5. The weights explorer of a rational Bézier curve."""
 
 from __future__ import annotations
 
@@ -35,13 +34,16 @@ class WeightsExplorer(PointsExplorer):
 
     def _normalize(self, name, value, state):
         if name == "weights":
-            return as_weights(value, len(as_planar(state["points"], min_points=2)), rule="positive")
+            return as_weights(
+                value, len(as_planar(state["points"], min_points=2)), rule="positive"
+            )
         return self._normalize_common(name, value, state)
 
     def _adjust(self, state, changed):
         if len(state["weights"]) != len(state["points"]):
             raise ValueError(
-                f"weights must have one weight per control point: expected {len(state['points'])}, got {len(state['weights'])}."
+                "weights must have one weight per control "
+                f"point: expected {len(state['points'])}, got {len(state['weights'])}."
             )
         return state
 
@@ -67,12 +69,18 @@ class WeightsExplorer(PointsExplorer):
         self._add_grid(ax)
         A, pal = self.artists, plotting.PALETTE
         phi = np.linspace(0, 2 * np.pi, 241)
-        A["unit_circle"], = ax.plot(np.cos(phi), np.sin(phi), **plotting.style("reference"))
-        A["curve"], = ax.plot([], [], **plotting.style("curve"))
+        (A["unit_circle"],) = ax.plot(np.cos(phi), np.sin(phi), **plotting.style("reference"))
+        (A["curve"],) = ax.plot([], [], **plotting.style("curve"))
         self._polygon_artist(ax)
-        A["shoulder"], = ax.plot([], [], **plotting.style("point", ms=7))
-        self._set_legend([("rational curve", pal["blue"], False), ("control polygon (drag)", pal["grey"], True),
-                          ("unit circle", pal["grey"], True), ("C(1/2)", pal["vermillion"], False)])
+        (A["shoulder"],) = ax.plot([], [], **plotting.style("point", ms=7))
+        self._set_legend(
+            [
+                ("rational curve", pal["blue"], False),
+                ("control polygon (drag)", pal["grey"], True),
+                ("unit circle", pal["grey"], True),
+                ("C(1/2)", pal["vermillion"], False),
+            ]
+        )
         import ipywidgets as W
 
         self.weight_box = W.VBox([])
@@ -92,8 +100,16 @@ class WeightsExplorer(PointsExplorer):
 
         sliders = []
         for i in range(len(self._state["weights"])):
-            s = W.FloatLogSlider(value=1.0, base=10, min=-1, max=1, step=0.005, description=f"w{i}",
-                                 readout_format=".3g", layout=W.Layout(width="340px"))
+            s = W.FloatLogSlider(
+                value=1.0,
+                base=10,
+                min=-1,
+                max=1,
+                step=0.005,
+                description=f"w{i}",
+                readout_format=".3g",
+                layout=W.Layout(width="340px"),
+            )
             s.observe(lambda ch, i=i: self._weight_moved(i, ch["new"]), "value")
             if i == min(1, len(self._state["weights"]) - 1):
                 s.add_class("explorer-main-slider")
@@ -113,7 +129,8 @@ class WeightsExplorer(PointsExplorer):
         self._from_control(weights=new)
 
     def preset(self, name):
-        """Load a preset: "circle" (weights 1, √2/2, 1), "Bensid 3.2" (1, 1, 2), "parabola", "hyperbola"."""
+        """Load a preset: "circle" (weights 1, √2/2, 1), "Bensid 3.2" (1, 1, 2), "parabola",
+        "hyperbola"."""
         pts = [[1, 0], [1, 1], [0, 1]]
         weights = {
             "circle": [1, sympy.sqrt(2) / 2, 1],
@@ -128,13 +145,20 @@ class WeightsExplorer(PointsExplorer):
 
     def _control_rows(self):
         c = self.controls
-        return [[self.weight_box, _vbox(c["play"], self.reset_button)], list(self.presets.values()) + [c["snap"]]]
+        return [
+            [self.weight_box, _vbox(c["play"], self.reset_button)],
+            list(self.presets.values()) + [c["snap"]],
+        ]
 
     def _views(self):
         return [(self.ax, [to_float(self._state["points"]), self._derived["samples"]])]
 
     def _after_change(self, changed):
-        if "weights" in changed and hasattr(self, "weight_box") and len(self._weight_sliders) != len(self._state["weights"]):
+        if (
+            "weights" in changed
+            and hasattr(self, "weight_box")
+            and len(self._weight_sliders) != len(self._state["weights"])
+        ):
             self._rebuild_weight_sliders()
         self._refit(changed)
 
@@ -149,15 +173,22 @@ class WeightsExplorer(PointsExplorer):
         w = s["weights"]
         exact = is_exact_array(w)
         rows = [[f"w<sub>{i}</sub>", esc(value_text(v, exact))] for i, v in enumerate(w)]
-        conic = "" if d["conic"] is None else (
-            f"<br>conic: <b class='explorer-conic'>{esc(d['conic'])}</b> "
-            f"(w<sub>0</sub>w<sub>2</sub>/w<sub>1</sub><sup>2</sup> = {esc(value_text(d['shape_factor']))})"
+        conic = (
+            ""
+            if d["conic"] is None
+            else (
+                f"<br>conic: <b class='explorer-conic'>{esc(d['conic'])}</b> "
+                "(w<sub>0</sub>w<sub>2</sub>/w<sub>1</sub><sup>2</sup> "
+                f"= {esc(value_text(d['shape_factor']))})"
+            )
         )
-        self._show_readout((
-            f"<div style='font-family:sans-serif'>C(1/2) = <b class='explorer-point'>"
-            f"{esc(value_text(d['shoulder'], is_exact_value(d['shoulder'])))}</b>{conic}<br>"
-            f"{self._points_readout(s['points'])}</div>" + html_table(rows, caption="weights")
-        ))
+        self._show_readout(
+            (
+                f"<div style='font-family:sans-serif'>C(1/2) = <b class='explorer-point'>"
+                f"{esc(value_text(d['shoulder'], is_exact_value(d['shoulder'])))}</b>{conic}<br>"
+                f"{self._points_readout(s['points'])}</div>" + html_table(rows, caption="weights")
+            )
+        )
 
     def _sync_controls(self):
         for slider, v in zip(self._weight_sliders, self._state["weights"]):
@@ -188,7 +219,8 @@ def weights_explorer(points=None, weights=None):
     r"""Explore the weights of a rational Bézier curve :math:`\sum w_i b_i B_i^n / \sum w_i B_i^n`.
 
     One slider per weight (logarithmic, 0.1 to 10), draggable control points, the point
-    :math:`C(1/2)` and, for a quadratic, the type of the conic (:func:`course_lib.rational.conic_type`
+    :math:`C(1/2)` and, for a quadratic, the type of the conic
+    (:func:`course_lib.rational.conic_type`
     with the shape factor :math:`w_0 w_2 / w_1^2`, Notes §2.8 and §2.11). Presets: the quarter
     circle with weights :math:`1, \sqrt2/2, 1` (exact), the quarter circle of Bensid exemple 3.2
     (weights 1, 1, 2), a parabola and a hyperbola. The play button sweeps the weight :math:`w_1`.
