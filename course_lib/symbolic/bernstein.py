@@ -10,7 +10,8 @@ import numpy as np
 import sympy
 from sympy import binomial, factorial
 
-from .. import bernstein as bern, bezier as bez
+from .. import bernstein as bern
+from .. import bezier as bez
 from .common import (
     DEFAULT_DEGREES,
     ZERO,

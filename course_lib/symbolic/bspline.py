@@ -8,11 +8,11 @@ from __future__ import annotations
 import sympy
 from sympy import Rational
 
-from .. import bspline as bsp, nurbs as nb
+from .. import bspline as bsp
+from .. import nurbs as nb
 from .._validate import Q
 from .common import ONE, ZERO, as_degrees, as_expr, as_function, point_symbols, t, zero_vector
 from .core import Derivation, Table, conjunction, eq
-
 
 #: Knot vector of Bensid exemple 4.1 (and exemples 5.1, 5.3).
 EXAMPLE_4_1_KNOTS = (1, 2, 4, 5, 7, 9, 11)

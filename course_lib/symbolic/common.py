@@ -17,7 +17,6 @@ from sympy import binomial
 from .._validate import as_count
 from .core import eq
 
-
 t = sympy.Symbol("t")
 #: The degree of the general-n derivations (a non-negative integer).
 n = sympy.Symbol("n", integer=True, nonnegative=True)

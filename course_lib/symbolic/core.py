@@ -15,7 +15,6 @@ from fractions import Fraction
 import numpy as np
 import sympy
 
-
 _LATEX_LIMIT = 1500
 
 

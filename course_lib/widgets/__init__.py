@@ -48,39 +48,43 @@ constants (``MIN_FRAME_S``, ``READOUT_S``, ``PICK_RADIUS``) are read where they 
 from __future__ import annotations
 
 from . import basis, png
+from .base import CURVE_SAMPLES as CURVE_SAMPLES
+from .base import MIN_FRAME_S as MIN_FRAME_S
+from .base import PICK_RADIUS as PICK_RADIUS
+from .base import READOUT_S as READOUT_S
 from .base import (
-    CURVE_SAMPLES as CURVE_SAMPLES,
-    MIN_FRAME_S as MIN_FRAME_S,
-    PICK_RADIUS as PICK_RADIUS,
-    READOUT_S as READOUT_S,
     Explorer,
     live_explorers,
 )
-from .basis import (
-    DOMAIN_ALPHA as DOMAIN_ALPHA,
-    SUPPORT_ALPHA as SUPPORT_ALPHA,
-    BasisExplorer as BasisExplorer,
-    basis_explorer,
-)
-from .casteljau import CasteljauExplorer as CasteljauExplorer, casteljau_explorer
-from .data import (
-    BENITEZ_CUBIC as BENITEZ_CUBIC,
-    BENSID_2_2 as BENSID_2_2,
-    BENSID_2_3 as BENSID_2_3,
-    BENSID_3_2 as BENSID_3_2,
-    BENSID_4_1_KNOTS as BENSID_4_1_KNOTS,
-    BENSID_5_1 as BENSID_5_1,
-    BENSID_5_4 as BENSID_5_4,
-    BENSID_6_2 as BENSID_6_2,
-)
-from .deboor import DeBoorExplorer as DeBoorExplorer, deboor_explorer
-from .derivative import DerivativeExplorer as DerivativeExplorer, derivative_explorer
-from .elevation import ElevationExplorer as ElevationExplorer, elevation_explorer
-from .knot_insertion import KnotInsertionExplorer as KnotInsertionExplorer, knot_insertion_explorer
-from .nurbs_circle import NurbsExplorer as NurbsExplorer, nurbs_explorer
-from .subdivision import SubdivisionExplorer as SubdivisionExplorer, subdivision_explorer
+from .basis import DOMAIN_ALPHA as DOMAIN_ALPHA
+from .basis import SUPPORT_ALPHA as SUPPORT_ALPHA
+from .basis import BasisExplorer as BasisExplorer
+from .basis import basis_explorer
+from .casteljau import CasteljauExplorer as CasteljauExplorer
+from .casteljau import casteljau_explorer
+from .data import BENITEZ_CUBIC as BENITEZ_CUBIC
+from .data import BENSID_2_2 as BENSID_2_2
+from .data import BENSID_2_3 as BENSID_2_3
+from .data import BENSID_3_2 as BENSID_3_2
+from .data import BENSID_4_1_KNOTS as BENSID_4_1_KNOTS
+from .data import BENSID_5_1 as BENSID_5_1
+from .data import BENSID_5_4 as BENSID_5_4
+from .data import BENSID_6_2 as BENSID_6_2
+from .deboor import DeBoorExplorer as DeBoorExplorer
+from .deboor import deboor_explorer
+from .derivative import DerivativeExplorer as DerivativeExplorer
+from .derivative import derivative_explorer
+from .elevation import ElevationExplorer as ElevationExplorer
+from .elevation import elevation_explorer
+from .knot_insertion import KnotInsertionExplorer as KnotInsertionExplorer
+from .knot_insertion import knot_insertion_explorer
+from .nurbs_circle import NurbsExplorer as NurbsExplorer
+from .nurbs_circle import nurbs_explorer
+from .subdivision import SubdivisionExplorer as SubdivisionExplorer
+from .subdivision import subdivision_explorer
 from .values import parse_knots
-from .weights import WeightsExplorer as WeightsExplorer, weights_explorer
+from .weights import WeightsExplorer as WeightsExplorer
+from .weights import weights_explorer
 
 __all__ = [
     "Explorer",

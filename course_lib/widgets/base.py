@@ -14,6 +14,7 @@ import sympy
 
 from .. import plotting
 from .._validate import is_exact_array, to_float
+from .canvas import new_canvas
 from .markup import esc, html_legend, value_text
 from .values import (
     as_bool,
@@ -25,8 +26,6 @@ from .values import (
     snap_step,
     within_half_step,
 )
-from .canvas import new_canvas
-
 
 PICK_RADIUS = 12  # CSS pixels around a handle that start a drag
 # while playing or dragging, at most one frame per 33 ms is drawn (ipympl passes mouse moves at

@@ -7,11 +7,10 @@ import sympy
 
 from .. import bspline, plotting
 from .._validate import as_count, as_scalar, is_exact_array, to_float
-from .markup import esc, html_table, value_text
-from .values import as_bool, as_param, parse_knots, snap_step
 from .base import Explorer
 from .data import BENSID_4_1_KNOTS
-
+from .markup import esc, html_table, value_text
+from .values import as_bool, as_param, parse_knots, snap_step
 
 SUPPORT_ALPHA = plotting.style("support")[
     "alpha"

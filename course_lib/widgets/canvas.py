@@ -11,7 +11,6 @@ import numpy as np
 
 from .png import encode_png
 
-
 _CANVAS_CLASS = None
 
 

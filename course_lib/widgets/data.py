@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import sympy
 
-
 # Default data, all from the source texts.
 BENSID_2_2 = [[1, -2], [2, 1], [3, 1], [4, -1]]  # Bensid exemple 2.2 (de Casteljau at t = 1/2)
 BENSID_2_3 = [[1, 1], [3, 5], [7, 9], [11, 1]]  # Bensid exemple 2.3 (derivatives)

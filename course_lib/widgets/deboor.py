@@ -6,12 +6,12 @@ import numpy as np
 
 from .. import bspline, plotting
 from .._validate import as_count, is_exact_array, to_float
-from .markup import approx_text, esc, html_table, value_text
-from .values import as_planar
-from .canvas import geometry_axes
 from .base import CURVE_SAMPLES
+from .canvas import geometry_axes
 from .data import BENSID_5_1, BENSID_6_2
+from .markup import approx_text, esc, html_table, value_text
 from .splines import SplineExplorer, default_spline
+from .values import as_planar
 
 
 class DeBoorExplorer(SplineExplorer):

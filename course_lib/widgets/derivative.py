@@ -6,12 +6,12 @@ import numpy as np
 import sympy
 
 from .. import bezier, plotting, rational
-from .._validate import as_scalar, as_weights, is_exact_array, to_float
-from .markup import approx_text, esc, is_exact_value, value_text
-from .values import as_bool, as_param, as_planar, within_half_step
-from .canvas import geometry_axes
+from .._validate import as_scalar, is_exact_array, to_float
 from .base import CURVE_SAMPLES, PointsExplorer
+from .canvas import geometry_axes
 from .data import BENSID_2_3
+from .markup import approx_text, esc, is_exact_value, value_text
+from .values import as_bool, as_param, as_planar, explorer_weights, within_half_step
 
 
 class DerivativeExplorer(PointsExplorer):
@@ -35,9 +35,7 @@ class DerivativeExplorer(PointsExplorer):
         if name == "weights":
             if value is None:
                 return None
-            return as_weights(
-                value, len(as_planar(state["points"], min_points=2)), rule="positive"
-            )
+            return explorer_weights(value, len(as_planar(state["points"], min_points=2)))
         if name == "t":
             v = as_param(value, "t")
             if not 0 <= v <= 1:

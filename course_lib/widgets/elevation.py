@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from .. import bezier, plotting
 from .._validate import as_count, is_exact_array, to_float
-from .values import as_planar
-from .canvas import geometry_axes
 from .base import CURVE_SAMPLES, PointsExplorer
+from .canvas import geometry_axes
 from .data import BENITEZ_CUBIC
+from .values import as_planar
 
 
 class ElevationExplorer(PointsExplorer):

@@ -6,12 +6,12 @@ import numpy as np
 
 from .. import bspline, plotting
 from .._validate import as_count, is_exact_array, to_float
-from .markup import approx_text, esc, value_text
-from .values import as_planar
-from .canvas import geometry_axes
 from .base import CURVE_SAMPLES
+from .canvas import geometry_axes
 from .data import BENSID_5_4, BENSID_6_2
+from .markup import approx_text, esc, value_text
 from .splines import SplineExplorer, default_spline
+from .values import as_param, as_planar
 
 
 class KnotInsertionExplorer(SplineExplorer):
@@ -22,6 +22,7 @@ class KnotInsertionExplorer(SplineExplorer):
     played = "value"
 
     def __init__(self, points=None, knots=None, degree=3, t=None):
+        t = None if t is None else as_param(t, "t")  # the knot to insert, as the argument is named
         P, U, d, t = default_spline(points, knots, degree, t, BENSID_5_4, BENSID_6_2)
         P = as_planar(P)
         if t is None:

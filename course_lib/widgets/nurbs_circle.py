@@ -6,11 +6,11 @@ import numpy as np
 import sympy
 
 from .. import bspline, nurbs, plotting
-from .._validate import as_count, as_weights, is_exact_array, to_float
-from .markup import approx_text, esc, html_table, value_text
-from .values import as_param, as_planar, slider_decimal, within_half_step
-from .canvas import geometry_axes
+from .._validate import as_count, is_exact_array, to_float
 from .base import CURVE_SAMPLES, PointsExplorer
+from .canvas import geometry_axes
+from .markup import approx_text, esc, html_table, value_text
+from .values import as_param, as_planar, explorer_weights, slider_decimal, within_half_step
 
 
 class NurbsExplorer(PointsExplorer):
@@ -42,7 +42,7 @@ class NurbsExplorer(PointsExplorer):
                 raise ValueError(f"kind must be 'seven' or 'nine'; got {value!r}.")
             return value
         if name == "weights":
-            return as_weights(value, len(as_planar(state["points"])), rule="positive")
+            return explorer_weights(value, len(as_planar(state["points"])))
         if name == "knots":
             return bspline.validate_knots(value)
         if name == "degree":

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 from .. import bspline, plotting
 from .._validate import Q, as_count
-from .values import as_param, as_planar
 from .base import PointsExplorer
+from .values import as_param, as_planar
 
 
 def default_spline(points, knots, degree, t, two, three):
@@ -32,7 +32,12 @@ def default_spline(points, knots, degree, t, two, three):
             "Give the control points together with the "
             "knots (or neither, for the default example)."
         )
-    P = as_planar(points, min_points=d + 1)
+    P = as_planar(points)
+    if len(P) < d + 1:
+        raise ValueError(
+            f"A B-spline of degree {d} needs at least degree + 1 = {d + 1} control points; "
+            f"got {len(P)} points."
+        )
     U = bspline.clamped_knots(len(P), d) if knots is None else knots
     return P, U, d, t
 

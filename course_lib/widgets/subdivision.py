@@ -6,11 +6,11 @@ import numpy as np
 
 from .. import bezier, plotting
 from .._validate import as_count, is_exact_array, to_float
+from .base import CURVE_SAMPLES, PointsExplorer
+from .canvas import geometry_axes
+from .data import BENSID_2_2
 from .markup import approx_text, esc, html_table, value_text
 from .values import as_param, as_planar
-from .canvas import geometry_axes
-from .base import CURVE_SAMPLES, PointsExplorer
-from .data import BENSID_2_2
 
 
 class SubdivisionExplorer(PointsExplorer):

@@ -10,7 +10,7 @@ import numpy as np
 import sympy
 
 from .. import bspline
-from .._validate import Q, as_points, as_scalar
+from .._validate import Q, as_points, as_scalar, as_weights, is_exact_array
 
 
 def slider_digits(step: float) -> int:
@@ -41,7 +41,27 @@ def as_param(value, name):
     """A parameter of an explorer: a float is read as the decimal it shows (0.3 -> 3/10), like a
     slider."""
     v = as_scalar(value, name)
+    if isinstance(v, sympy.Basic) and not v.is_number:
+        raise TypeError(f"{name} must be a number to be explored; got the symbolic value {v}.")
     return Q(v) if isinstance(v, float) else v
+
+
+def as_numbers(values, name):
+    """``values`` (validated points or weights) when none is symbolic: an explorer draws them."""
+    if is_exact_array(values):
+        for index, v in np.ndenumerate(values):
+            if not v.is_number:
+                where = index[0] if len(index) == 1 else index
+                raise TypeError(
+                    f"{name} must be numbers to be explored; "
+                    f"entry {where} is the symbolic value {v}."
+                )
+    return values
+
+
+def explorer_weights(weights, count):
+    """Weights of an explorer: one positive number per control point (``count`` of them)."""
+    return as_numbers(as_weights(weights, count, rule="positive"), "weights")
 
 
 def copy_state(state):
@@ -72,7 +92,7 @@ def as_planar(points, name="points", min_points=1):
             f"{name} must be points of the plane (2 coordinates "
             f"each) to be explored; got shape {P.shape}."
         )
-    return P
+    return as_numbers(P, name)
 
 
 def snap_step(span: float):

@@ -8,12 +8,12 @@ import numpy as np
 import sympy
 
 from .. import plotting, rational
-from .._validate import Q, as_weights, is_exact_array, to_float
-from .markup import esc, html_table, is_exact_value, value_text
-from .values import as_planar, within_half_step
-from .canvas import geometry_axes
+from .._validate import Q, is_exact_array, to_float
 from .base import CURVE_SAMPLES, PointsExplorer
+from .canvas import geometry_axes
 from .data import BENSID_3_2
+from .markup import esc, html_table, is_exact_value, value_text
+from .values import as_planar, explorer_weights, within_half_step
 
 
 class WeightsExplorer(PointsExplorer):
@@ -26,6 +26,11 @@ class WeightsExplorer(PointsExplorer):
     def __init__(self, points=None, weights=None):
         if points is None and weights is None:
             points, weights = BENSID_3_2
+        elif points is None:
+            raise TypeError(
+                "weights need their control points: give the points too (or neither, for the "
+                "quarter circle of Bensid exemple 3.2)."
+            )
         P = as_planar(points, min_points=2)
         if weights is None:
             weights = [1] * len(P)
@@ -34,9 +39,7 @@ class WeightsExplorer(PointsExplorer):
 
     def _normalize(self, name, value, state):
         if name == "weights":
-            return as_weights(
-                value, len(as_planar(state["points"], min_points=2)), rule="positive"
-            )
+            return explorer_weights(value, len(as_planar(state["points"], min_points=2)))
         return self._normalize_common(name, value, state)
 
     def _adjust(self, state, changed):
