@@ -164,12 +164,14 @@ def bernstein_partition_of_unity(claimed=1, degrees=DEFAULT_DEGREES):
         check,
         "general n",
         (
-            "sympy.summation returns the binomial theorem "
-            "with the side condition |z| <= 1, an artefact of "
-            "its method for sums with a symbolic bound; "
-            "with z = t/(1-t) it covers 0 <= t <= 1/2, and for "
-            "each n the difference is a polynomial in "
-            "t vanishing on an interval, hence identically zero.",
+            (
+                "sympy.summation returns the binomial theorem "
+                "with the side condition |z| <= 1, an artefact of "
+                "its method for sums with a symbolic bound; "
+                "with z = t/(1-t) it covers 0 <= t <= 1/2, and for "
+                "each n the difference is a polynomial in "
+                "t vanishing on an interval, hence identically zero."
+            ),
         ),
     )
 
@@ -425,8 +427,10 @@ def bernstein_derivative_difference(claimed=None):
     )
     steps = list(d.steps) + [
         (
-            "Coefficient ratios $i\\binom{n}{i}/(n\\binom{n-1}{i-1})$ "
-            "and $(n-i)\\binom{n}{i}/(n\\binom{n-1}{i})$",
+            (
+                "Coefficient ratios $i\\binom{n}{i}/(n\\binom{n-1}{i-1})$ "
+                "and $(n-i)\\binom{n}{i}/(n\\binom{n-1}{i})$"
+            ),
             coeffs,
         )
     ]
@@ -489,8 +493,10 @@ def bernstein_maximum(at=None):
         ("$B''/B$ at the claimed point", at_point),
         ("Value at the claimed point", value),
         (
-            "End cases: $B_0^{n\\prime}$ with $b = 1 "
-            "- t \\ge 0$ and $B_n^{n\\prime}$ with $a = t \\ge 0$",
+            (
+                "End cases: $B_0^{n\\prime}$ with $b = 1 "
+                "- t \\ge 0$ and $B_n^{n\\prime}$ with $a = t \\ge 0$"
+            ),
             sympy.Tuple(end0, endn),
         ),
     ]
@@ -502,8 +508,10 @@ def bernstein_maximum(at=None):
         sympy.Ge(endn, 0),
     )
     notes = (
-        "On (0, 1) B > 0, so by (1.2) the only critical "
-        "point is t = k/n; with B'' < 0 there it is the maximum.",
+        (
+            "On (0, 1) B > 0, so by (1.2) the only critical "
+            "point is t = k/n; with B'' < 0 there it is the maximum."
+        ),
     )
     return Derivation(
         "Maximum of $B_k^n$ at $t = k/n$",
@@ -663,8 +671,10 @@ def casteljau_matrix_power(degrees=DEFAULT_DEGREES):
         (f"$C(t) = tL + (1-t)I$ for n = {d}", shown["C"]),
         (f"$L$ for n = {d}", shown["L"]),
         (
-            "$tL$ and $(1-t)I$ commute, so $(tL + (1-t)I)^n "
-            "= \\sum_k \\binom{n}{k} t^k(1-t)^{n-k}L^k$",
+            (
+                "$tL$ and $(1-t)I$ commute, so $(tL + (1-t)I)^n "
+                "= \\sum_k \\binom{n}{k} t^k(1-t)^{n-k}L^k$"
+            ),
             sympy.Symbol("[tL,(1-t)I] = 0"),
         ),
         (f"$C(t)^{d}$", shown["power"]),
@@ -672,9 +682,11 @@ def casteljau_matrix_power(degrees=DEFAULT_DEGREES):
         (f"First column of $P\\,C(t)^{d}$ (the de Casteljau point)", shown["curve"]),
     ]
     notes = (
-        "Benítez §4 says 'la primera fila de PL^k es "
-        "p_k'; it is the first column of PL^k (P has one column per "
-        "point, so its first row holds first coordinates).",
+        (
+            "Benítez §4 says 'la primera fila de PL^k es "
+            "p_k'; it is the first column of PL^k (P has one column per "
+            "point, so its first row holds first coordinates)."
+        ),
     )
     return Derivation(
         "Matrix form of de Casteljau: $C(t)^n = \\sum_k B_k^n(t)L^k$",
@@ -733,7 +745,7 @@ def power_basis_matrix(matrix=None, degrees=DEFAULT_DEGREES):
         T = sympy.Matrix([t**j for j in range(d + 1)])
         rows = M * T
         formula = sympy.Matrix(
-            d + 1, d + 1, lambda r, c: (-1) ** (c - r) * math.comb(d, c) * math.comb(c, r)
+            d + 1, d + 1, lambda r, c, d=d: (-1) ** (c - r) * math.comb(d, c) * math.comb(c, r)
         )
         conditions.append(
             eq(
@@ -761,8 +773,10 @@ def power_basis_matrix(matrix=None, degrees=DEFAULT_DEGREES):
         ),
     ]
     notes = (
-        "Bensid §2.3 prints m_03 = 1 in the cubic matrix; "
-        "the definition and (1-t)^3 = 1 - 3t + 3t^2 - t^3 give -1.",
+        (
+            "Bensid §2.3 prints m_03 = 1 in the cubic matrix; "
+            "the definition and (1-t)^3 = 1 - 3t + 3t^2 - t^3 give -1."
+        ),
     )
     return Derivation(
         "Power-basis matrix $M$",

@@ -86,7 +86,10 @@ def de_casteljau_lemma(levels=None, degrees=DEFAULT_DEGREES):
         for r in range(d + 1):
             for k in range(d + 1 - r):
                 res += linear_residuals(
-                    [(lv[r][k], sympy.Poly(1, t))], b, lambda j: bernstein_poly(j - k, r), (t,)
+                    [(lv[r][k], sympy.Poly(1, t))],
+                    b,
+                    lambda j, k=k, r=r: bernstein_poly(j - k, r),
+                    (t,),
                 )
         conditions.append(zero_vector(res))
         if d == min(max(degrees), 3) or shown is None:
@@ -161,12 +164,12 @@ def bezier_subdivision(split=None, degrees=DEFAULT_DEGREES):
         left, right = split(b, alpha)
         basis = [bernstein_poly(k, d, gens, s) for k in range(d + 1)]
         res = linear_residuals(
-            list(zip(left, basis)), b, lambda j: bernstein_poly(j, d, gens, alpha * s), gens
+            list(zip(left, basis)), b, lambda j, d=d: bernstein_poly(j, d, gens, alpha * s), gens
         )
         res += linear_residuals(
             list(zip(right, basis)),
             b,
-            lambda j: bernstein_poly(j, d, gens, alpha + (1 - alpha) * s),
+            lambda j, d=d: bernstein_poly(j, d, gens, alpha + (1 - alpha) * s),
             gens,
         )
         conditions.append(zero_vector(res))
@@ -211,9 +214,11 @@ def bezier_subdivision(split=None, degrees=DEFAULT_DEGREES):
         ),
     ]
     notes = (
-        "The proof in Bensid §2.8 ends with sum_i B_{i,n}(alpha "
-        "t) b_i = sum_i B_{i,n}(t) b_i 'pour t in [0, alpha]'; "
-        "what it shows is b_g(s) = b(alpha s) for s in [0, 1].",
+        (
+            "The proof in Bensid §2.8 ends with sum_i B_{i,n}(alpha "
+            "t) b_i = sum_i B_{i,n}(t) b_i 'pour t in [0, alpha]'; "
+            "what it shows is b_g(s) = b(alpha s) for s in [0, 1]."
+        ),
     )
     return Derivation(
         "Subdivision of a Bézier curve",
@@ -278,7 +283,7 @@ def bezier_degree_elevation(elevate=None, degrees=DEFAULT_DEGREES):
         res = linear_residuals(
             [(E[k], bernstein_poly(k, d + 1)) for k in range(d + 2)],
             P,
-            lambda j: bernstein_poly(j, d),
+            lambda j, d=d: bernstein_poly(j, d),
             (t,),
         )
         conditions.append(zero_vector(res))
@@ -287,13 +292,17 @@ def bezier_degree_elevation(elevate=None, degrees=DEFAULT_DEGREES):
     d, P, E = shown
     steps = [
         (
-            "$tB_i^n - \\frac{i+1}{n+1}B_{i+1}^{n+1}$, "
-            "divided by $t^{i+1}(1-t)^{n-i}$ (general n)",
+            (
+                "$tB_i^n - \\frac{i+1}{n+1}B_{i+1}^{n+1}$, "
+                "divided by $t^{i+1}(1-t)^{n-i}$ (general n)"
+            ),
             sympy.factor(pexpand(up / (t ** (i + 1) * (1 - t) ** (n - i)))),
         ),
         (
-            "$(1-t)B_i^n - \\frac{n+1-i}{n+1}B_i^{n+1}$, "
-            "divided by $t^i(1-t)^{n-i+1}$ (general n)",
+            (
+                "$(1-t)B_i^n - \\frac{n+1-i}{n+1}B_i^{n+1}$, "
+                "divided by $t^i(1-t)^{n-i+1}$ (general n)"
+            ),
             sympy.factor(pexpand(down / (t**i * (1 - t) ** (n - i + 1)))),
         ),
         (f"Elevated points for n = {d}", sympy.Tuple(*E)),
@@ -423,10 +432,12 @@ def bezier_derivatives(factor=None, degrees=DEFAULT_DEGREES):
         ),
     ]
     notes = (
-        "Bensid définition 2.1 prints the recurrence "
-        "as Delta^r b_j = Delta^r b_{j+1} - Delta^{r-1} b_j 'pour r = 1'; "
-        "it must read Delta^r b_j = Delta^{r-1} b_{j+1} "
-        "- Delta^{r-1} b_j for r >= 1 (and Delta b_i is defined for i = 0..n-1).",
+        (
+            "Bensid définition 2.1 prints the recurrence "
+            "as Delta^r b_j = Delta^r b_{j+1} - Delta^{r-1} b_j 'pour r = 1'; "
+            "it must read Delta^r b_j = Delta^{r-1} b_{j+1} "
+            "- Delta^{r-1} b_j for r >= 1 (and Delta b_i is defined for i = 0..n-1)."
+        ),
     )
     return Derivation(
         "Derivatives of a Bézier curve",
@@ -486,7 +497,7 @@ def integral_coefficients(integrate=None, degrees=DEFAULT_DEGREES):
         res = linear_residuals(
             [(q[k], bernstein_poly(k, d + 1).diff(t)) for k in range(d + 2)],
             p,
-            lambda j: bernstein_poly(j, d),
+            lambda j, d=d: bernstein_poly(j, d),
             (t,),
         )
         res.append(sympy.expand(q[0]))
@@ -578,9 +589,11 @@ def explicit_curve(degrees=DEFAULT_DEGREES):
         ("Powers combined and bases cancelled", stage_bases(general)),
     ]
     notes = (
-        "As in the partition of unity, the side condition "
-        "|z| <= 1 of sympy.summation covers 0 <= t "
-        "<= 1/2, which suffices for a polynomial identity.",
+        (
+            "As in the partition of unity, the side condition "
+            "|z| <= 1 of sympy.summation covers 0 <= t "
+            "<= 1/2, which suffices for a polynomial identity."
+        ),
     )
     return Derivation(
         "Explicit Bézier curves: $\\sum_i \\frac{i}{n}B_i^n(t) = t$",
@@ -662,8 +675,10 @@ def bezier_endpoint_curvature(claimed=None):
         check,
         "general n",
         (
-            "Curvature is invariant under rigid motions, "
-            "so the normalised position is no restriction.",
+            (
+                "Curvature is invariant under rigid motions, "
+                "so the normalised position is no restriction."
+            ),
         ),
     )
 
@@ -736,8 +751,10 @@ def bezier_joint_continuity(claimed=None):
     tail = vanishing_tail(u, 1)
     steps = [
         (
-            "Last three terms of the left piece (u = "
-            "(t - t_0)/h_L) and first three of the right one",
+            (
+                "Last three terms of the left piece (u = "
+                "(t - t_0)/h_L) and first three of the right one"
+            ),
             sympy.Tuple(left, right),
         ),
         (
@@ -873,14 +890,18 @@ def cubic_circle_error(lam=None):
         sympy.Ne((sympy.Matrix(printed_q4) - sympy.Matrix(s3))[0, 0], 0),
     )
     notes = (
-        "The grid value 0.00054259 of Benítez Problema "
-        "5 is the maximum over t = 0, 0.05, ..., 1 (reached at t = 0.2 and 0.8); "
-        "the exact maximum over [0, 1] is 17/54 - 2*sqrt(2)/9 "
-        f"= {sympy.N(Rational(17, 54) - 2 * sympy.sqrt(2) / 9, 9)} at t = 1/2 -+ sqrt(3)/6.",
-        "Benítez §5.3 lists the fourth-quadrant cubic "
-        "as B[(-1,0),(-1,lambda),(-lambda,1),(0,1)], which repeats the second quadrant; "
-        "the image of the first quadrant under S_3(x, "
-        "y) = (x, -y) is B[(1,0),(1,-lambda),(lambda,-1),(0,-1)].",
+        (
+            "The grid value 0.00054259 of Benítez Problema "
+            "5 is the maximum over t = 0, 0.05, ..., 1 (reached at t = 0.2 and 0.8); "
+            "the exact maximum over [0, 1] is 17/54 - 2*sqrt(2)/9 "
+            f"= {sympy.N(Rational(17, 54) - 2 * sympy.sqrt(2) / 9, 9)} at t = 1/2 -+ sqrt(3)/6."
+        ),
+        (
+            "Benítez §5.3 lists the fourth-quadrant cubic "
+            "as B[(-1,0),(-1,lambda),(-lambda,1),(0,1)], which repeats the second quadrant; "
+            "the image of the first quadrant under S_3(x, "
+            "y) = (x, -y) is B[(1,0),(1,-lambda),(lambda,-1),(0,-1)]."
+        ),
     )
     return Derivation(
         "Cubic approximation of a quarter circle and its error",

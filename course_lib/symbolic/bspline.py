@@ -162,12 +162,16 @@ def bspline_basis_example(text=None):
     check = conjunction(zero_vector(residuals), sympy.Ne(sympy.expand(n02 - printed_51), 0))
     notes = (
         "All basis functions printed in Bensid exemple 4.1 agree with the recursion.",
-        "Bensid définition 4.1 says the recursion holds "
-        "'pour d > 1'; it is needed (and used in exemple 4.1) for d >= 1.",
+        (
+            "Bensid définition 4.1 says the recursion holds "
+            "'pour d > 1'; it is needed (and used in exemple 4.1) for d >= 1."
+        ),
         "Bensid exemple 5.1 copies N_{0,2} on [4, 5) as (5 - t^2)/3; the function is (5 - t)^2/3.",
-        "Bensid §4.3.2 states N_{i,k}(t) > 0 for every "
-        "real t; the functions vanish outside [t_i, "
-        "t_{i+k+1}), so the property is N_{i,k}(t) >= 0.",
+        (
+            "Bensid §4.3.2 states N_{i,k}(t) > 0 for every "
+            "real t; the functions vanish outside [t_i, "
+            "t_{i+k+1}), so the property is N_{i,k}(t) >= 0."
+        ),
     )
     return Derivation(
         "B-spline basis functions of Bensid exemple 4.1",
@@ -266,10 +270,12 @@ def bspline_derivative_recurrence(factor=None, degrees=range(1, 4)):
         ),
     ]
     notes = (
-        "In the proof of Bensid lemme 4.1 some denominators "
-        "lose a term (t_{i+d+1} for t_{i+d+1} - t_{i+1}) and the induction "
-        "hypothesis is said to be applied to N'_{i,d+1} "
-        "instead of N'_{i+1,d}; the statement itself is right.",
+        (
+            "In the proof of Bensid lemme 4.1 some denominators "
+            "lose a term (t_{i+d+1} for t_{i+d+1} - t_{i+1}) and the induction "
+            "hypothesis is said to be applied to N'_{i,d+1} "
+            "instead of N'_{i+1,d}; the statement itself is right."
+        ),
     )
     scope = f"d = {degrees[0]}..{degrees[-1]}" if len(degrees) > 1 else f"d = {degrees[0]}"
     return Derivation(
@@ -282,7 +288,7 @@ def bspline_derivative_recurrence(factor=None, degrees=range(1, 4)):
     )
 
 
-def bspline_partition_of_unity(valid=None, degrees=range(0, 4)):
+def bspline_partition_of_unity(valid=None, degrees=range(4)):
     r"""Derivation of the partition of unity :math:`\sum_{j=r-d}^{r} N_{j,d}(t) = 1` on the spans
     :math:`[t_r, t_{r+1})` with :math:`d \le r \le m-d-1`, i.e. on the domain :math:`[t_d,
     t_{m-d}]`,
@@ -352,9 +358,11 @@ def bspline_partition_of_unity(valid=None, degrees=range(0, 4)):
         ),
     ]
     notes = (
-        "Bensid §4.3.4 claims the sum is 1 on [t_r, "
-        "t_{r+1}] for every 0 <= r <= m; it holds only for d <= r <= m - d - 1, "
-        "i.e. on [t_d, t_{m-d}] (with the sum over the functions that exist).",
+        (
+            "Bensid §4.3.4 claims the sum is 1 on [t_r, "
+            "t_{r+1}] for every 0 <= r <= m; it holds only for d <= r <= m - d - 1, "
+            "i.e. on [t_d, t_{m-d}] (with the sum over the functions that exist)."
+        ),
     )
     scope = f"d = {degrees[0]}..{degrees[-1]}" if len(degrees) > 1 else f"d = {degrees[0]}"
     return Derivation(
@@ -386,7 +394,11 @@ def _curve_on_span(points, knots, d, span):
     )
 
 
-def boehm_knot_insertion(alpha=None, inserted=(2, 1, Rational(1, 2))):
+#: The knots :func:`boehm_knot_insertion` inserts by default: 2, 1 and 1/2, one after another.
+DEFAULT_INSERTIONS = (2, 1, Rational(1, 2))
+
+
+def boehm_knot_insertion(alpha=None, inserted=DEFAULT_INSERTIONS):
     r"""Derivation that Boehm's knot insertion leaves a B-spline curve unchanged (Bensid théorème
     5.1).
 
@@ -502,11 +514,15 @@ def boehm_knot_insertion(alpha=None, inserted=(2, 1, Rational(1, 2))):
         ),
     ]
     notes = (
-        "Bensid théorème 5.1: the restatement at the "
-        "end of the proof writes alpha_i = (t^ - t_i)/(t_{i+d-1} - t_i); "
-        "the statement's t_{i+d} is right (it is what exemple 5.4 uses).",
-        "Bensid lemme 5.2 gives the third case for "
-        "i > s + 1; it holds for i >= s + 1 (i = s + 1 is in no other case).",
+        (
+            "Bensid théorème 5.1: the restatement at the "
+            "end of the proof writes alpha_i = (t^ - t_i)/(t_{i+d-1} - t_i); "
+            "the statement's t_{i+d} is right (it is what exemple 5.4 uses)."
+        ),
+        (
+            "Bensid lemme 5.2 gives the third case for "
+            "i > s + 1; it holds for i >= s + 1 (i = s + 1 is in no other case)."
+        ),
     )
     return Derivation(
         "Boehm knot insertion",
@@ -604,10 +620,12 @@ def de_boor_cox_de_boor(alpha=None):
         conditions, sympy.Ne(b21[1], printed_b21[1]), sympy.Ne(b22[1], printed_b22[1])
     )
     notes = (
-        "Bensid exemple 5.3 prints b_2^1 = (-1.751, "
-        "0.667); exactly b_2^1 = (11/12)(-2, 1) + (1/12)(1, 3) = (-7/4, 7/6), "
-        "and the slip propagates: B(4.25) = (-37/16, "
-        "2/3) = (-2.3125, 0.6667), not (-2.313, 0.542).",
+        (
+            "Bensid exemple 5.3 prints b_2^1 = (-1.751, "
+            "0.667); exactly b_2^1 = (11/12)(-2, 1) + (1/12)(1, 3) = (-7/4, 7/6), "
+            "and the slip propagates: B(4.25) = (-37/16, "
+            "2/3) = (-2.3125, 0.6667), not (-2.313, 0.542)."
+        ),
     )
     return Derivation(
         "De Boor triangle = Cox–de Boor sum",
@@ -751,13 +769,15 @@ def nurbs_circle(data=None):
         ),
     ]
     notes = (
-        "Bensid exemple 6.1 gives 11 knots (0,0,0,1/4,1/4,1/2,1/2,3/4,1,1,1) "
-        "for 7 control points of degree 2 (10 are needed) and "
-        "starts the points at (1, 1), which the curve "
-        "would interpolate although it is not on the unit circle; the corrected data are "
-        "points (1,0), (1,1), (-1,1), (-1,0), (-1,-1), "
-        "(1,-1), (1,0), weights 1, 1/2, 1/2, 1, 1/2, "
-        "1/2, 1, knots (0,0,0,1/4,1/2,1/2,3/4,1,1,1).",
+        (
+            "Bensid exemple 6.1 gives 11 knots (0,0,0,1/4,1/4,1/2,1/2,3/4,1,1,1) "
+            "for 7 control points of degree 2 (10 are needed) and "
+            "starts the points at (1, 1), which the curve "
+            "would interpolate although it is not on the unit circle; the corrected data are "
+            "points (1,0), (1,1), (-1,1), (-1,0), (-1,-1), "
+            "(1,-1), (1,0), weights 1, 1/2, 1/2, 1, 1/2, "
+            "1/2, 1, knots (0,0,0,1/4,1/2,1/2,3/4,1,1,1)."
+        ),
     )
     return Derivation(
         "NURBS circle", "Bensid exemple 6.1", steps, conjunction(conditions), "d = 2", notes

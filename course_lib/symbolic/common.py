@@ -8,7 +8,7 @@ the Bézier and rational derivations.
 from __future__ import annotations
 
 import math
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import sympy
@@ -144,7 +144,7 @@ def pexpand(e):
     return sympy.expand(sympy.powsimp(sympy.expand(e), combine="exp"))
 
 
-@lru_cache(maxsize=None)
+@cache
 def bernstein_poly(k: int, d: int, gens: tuple = (t,), arg=None):
     """:math:`B_k^d(arg)` as a Poly in ``gens`` (zero outside 0..d); ``arg`` defaults to
     ``gens[0]``.

@@ -281,9 +281,10 @@ def _check_piece_latex(check) -> str:
         isinstance(check, sympy.Equality)
         and isinstance(check.lhs, sympy.MatrixBase)
         and isinstance(check.rhs, sympy.MatrixBase)
+        and check.rhs.is_zero_matrix
+        and len(check.lhs) > 4
     ):
-        if check.rhs.is_zero_matrix and len(check.lhs) > 4:
-            return _text(f"the {len(check.lhs)} differences") + r"\;=\;0"
+        return _text(f"the {len(check.lhs)} differences") + r"\;=\;0"
     if isinstance(check, sympy.Expr) and not isinstance(check, sympy.Equality):
         return _latex(check) + " = 0"
     return _latex(check)
@@ -423,6 +424,6 @@ class Derivation:
             from IPython.display import Latex, display
         except ImportError:  # pragma: no cover - IPython is installed with the course
             print(self.as_markdown())
-            return None
+            return
         display(Latex(self._repr_latex_()))
-        return None
+        return

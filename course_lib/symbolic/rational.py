@@ -134,8 +134,10 @@ def rational_endpoint_tangent(claimed=None):
         ("Quotient rule at t = 0: $P'(0)$", tangent),
         ("At t = 1: $P'(1)$", tangent1),
         (
-            "Bensid §3.5.3 prints $n\\frac{w_1}{w_2}(b_1 "
-            "- b_0)$; difference from the derived tangent",
+            (
+                "Bensid §3.5.3 prints $n\\frac{w_1}{w_2}(b_1 "
+                "- b_0)$; difference from the derived tangent"
+            ),
             (bensid - tangent).applyfunc(sympy.factor),
         ),
     ]
@@ -145,9 +147,11 @@ def rational_endpoint_tangent(claimed=None):
         sympy.Ne((bensid - tangent)[0], 0),
     )
     notes = (
-        "Bensid §3.5.3 prints B'(0) = n (w_1/w_2)(b_1 "
-        "- b_0); the quotient rule gives n (w_1/w_0)(b_1 - b_0) (Notes §2.9). "
-        "The printed B'(1) = n (w_{n-1}/w_n)(b_n - b_{n-1}) is right.",
+        (
+            "Bensid §3.5.3 prints B'(0) = n (w_1/w_2)(b_1 "
+            "- b_0); the quotient rule gives n (w_1/w_0)(b_1 - b_0) (Notes §2.9). "
+            "The printed B'(1) = n (w_{n-1}/w_n)(b_n - b_{n-1}) is right."
+        ),
     )
     return Derivation(
         "End tangent of a rational Bézier curve",
@@ -303,7 +307,7 @@ def rational_reparametrization(new_weights=None, degrees=DEFAULT_DEGREES):
         res += linear_residuals(
             [(v[k] * x[k], new_basis[k]) for k in range(d + 1)],
             x,
-            lambda j: scaled[j] * w[j],
+            lambda j, scaled=scaled, w=w: scaled[j] * w[j],
             gens,
         )
         conditions.append(zero_vector(res))
@@ -323,8 +327,10 @@ def rational_reparametrization(new_weights=None, degrees=DEFAULT_DEGREES):
         conjunction(conditions),
         "general n",
         (
-            "The whole numerator and denominator are "
-            f"also compared for {degree_scope(degrees)} with symbolic weights and points.",
+            (
+                "The whole numerator and denominator are "
+                f"also compared for {degree_scope(degrees)} with symbolic weights and points."
+            ),
         ),
     )
 
@@ -458,14 +464,18 @@ def rational_derivatives_leibniz(binomials=None, degrees=range(1, 5), orders=3):
         (f"$p$ and $w$ for n = {d}", sympy.Tuple(sympy.collect(p, t), sympy.collect(W, t))),
         ("$B' = N_1/w^2$ with $N_1 = p'w - pw'$", sympy.factor(N1)),
         (
-            "course_lib.rational.rational_derivatives "
-            f"on the exact data at t = {tv}: $B, B', \\dots$",
+            (
+                "course_lib.rational.rational_derivatives "
+                f"on the exact data at t = {tv}: $B, B', \\dots$"
+            ),
             sympy.Tuple(*lib),
         ),
     ]
     notes = (
-        "Bensid théorème 3.2 writes w^j(t) for the "
-        "derivative w^(j)(t) (and théorème 6.1 writes B^j(t) for B^(j)(t)).",
+        (
+            "Bensid théorème 3.2 writes w^j(t) for the "
+            "derivative w^(j)(t) (and théorème 6.1 writes B^j(t) for B^(j)(t))."
+        ),
     )
     scope = (
         f"{degree_scope(degrees)}, r = 1..{orders}"
@@ -651,9 +661,11 @@ def circular_arc_length(weight=None):
         check,
         "n = 2, 3",
         (
-            "e > 0 needs 1 + 2 cos(theta/2) > 0, i.e. "
-            "0 < theta < 240 degrees; the weights 1, "
-            "(1 + 2c)/3, (1 + 2c)/3, 1 stay positive there.",
+            (
+                "e > 0 needs 1 + 2 cos(theta/2) > 0, i.e. "
+                "0 < theta < 240 degrees; the weights 1, "
+                "(1 + 2c)/3, (1 + 2c)/3, 1 stay positive there."
+            ),
         ),
     )
 
@@ -753,9 +765,11 @@ def full_circle_degree5(points=None, weights=None):
         eq(sympy.Integer(len([sol for sol in solutions if sol[y1] != 0])) - 2),
     )
     notes = (
-        "The points depend on the choice of start point "
-        "and orientation; with P_0 = (1, 0) and counter-clockwise motion "
-        "they are (1, 0), (1, 4), (-3, 2), (-3, -2), (1, -4), (1, 0) for the unit circle.",
+        (
+            "The points depend on the choice of start point "
+            "and orientation; with P_0 = (1, 0) and counter-clockwise motion "
+            "they are (1, 0), (1, 4), (-3, 2), (-3, -2), (1, -4), (1, 0) for the unit circle."
+        ),
     )
     return Derivation(
         "Full circle as a degree-5 rational Bézier curve",

@@ -88,17 +88,17 @@ from .weights import weights_explorer
 
 __all__ = [
     "Explorer",
-    "casteljau_explorer",
-    "subdivision_explorer",
-    "elevation_explorer",
-    "derivative_explorer",
-    "weights_explorer",
     "basis_explorer",
+    "casteljau_explorer",
     "deboor_explorer",
+    "derivative_explorer",
+    "elevation_explorer",
     "knot_insertion_explorer",
-    "nurbs_explorer",
     "live_explorers",
+    "nurbs_explorer",
     "parse_knots",
+    "subdivision_explorer",
+    "weights_explorer",
 ]
 
 # Names of the single-module layout, kept for the tests and benchmarks that use them.

@@ -38,12 +38,12 @@ CURVE_SAMPLES = 200
 
 
 _ids = itertools.count(1)
-_live: "weakref.WeakValueDictionary[int, Explorer]" = weakref.WeakValueDictionary()
+_live: weakref.WeakValueDictionary[int, Explorer] = weakref.WeakValueDictionary()
 
 
 def live_explorers():
     """The explorers that still exist in this kernel, oldest first (used by the browser test)."""
-    return [_live[k] for k in sorted(list(_live.keys())) if k in _live]
+    return [_live[k] for k in sorted(_live.keys()) if k in _live]
 
 
 class Explorer:
@@ -519,7 +519,7 @@ class Explorer:
         p = self.controls.get("play")
         if p is not None:
             f = min(max(float(self._play_fraction()), 0.0), 1.0)
-            p.value = int(round(f * p.max))
+            p.value = round(f * p.max)
 
     @staticmethod
     def _set_range(slider, lo, hi):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import sympy
 
@@ -34,7 +36,7 @@ def shading_bands(support, domain):
             raise ValueError(f"A band must satisfy x0 <= x1; got the {name} ({lo}, {hi}).")
     cuts = sorted({x for span in spans.values() for x in span})
     out = []
-    for x0, x1 in zip(cuts, cuts[1:]):
+    for x0, x1 in itertools.pairwise(cuts):
         mid = (x0 + x1) / 2
         inside = {name for name, (lo, hi) in spans.items() if lo <= mid <= hi}
         if inside:
@@ -74,14 +76,14 @@ class BasisExplorer(Explorer):
         F = to_float(U)
         self._snap = snap_step(float(F[-1] - F[0]) or 1.0)
         super().__init__(
-            dict(
-                knots=U,
-                degree=degree,
-                selected=selected,
-                t=U[0] + (U[-1] - U[0]) / 2,
-                knot=0,
-                snap=is_exact_array(U),
-            )
+            {
+                "knots": U,
+                "degree": degree,
+                "selected": selected,
+                "t": U[0] + (U[-1] - U[0]) / 2,
+                "knot": 0,
+                "snap": is_exact_array(U),
+            }
         )
 
     def _normalize(self, name, value, state):
@@ -397,19 +399,17 @@ class BasisExplorer(Explorer):
             else f"[{value_text(d['domain'][0])}, {value_text(d['domain'][1])}]"
         )
         self._show_readout(
-            (
-                "<div style='font-family:sans-serif;font-size:13px'>knots "
-                "<span class='explorer-knots'>"
-                f"({esc(self._knot_text(U))})</span>, degree "
-                f"{dgr}, {N.shape[1]} basis functions<br>"
-                f"domain [t<sub>{dgr}</sub>, t<sub>{len(U) - 1 - dgr}</sub>] = {esc(dom)}<br>"
-                f"support of N<sub>{i},{dgr}</sub>: [t<sub>{i}</sub>, "
-                f"t<sub>{i + dgr + 1}</sub>) = "
-                f"[{esc(value_text(U[i]))}, {esc(value_text(U[i + dgr + 1]))})<br>"
-                f"at t = {esc(value_text(s['t']))}: sum "
-                f"= <b class='explorer-point'>{esc(value_text(total, exact))}</b></div>"
-                + html_table(rows)
-            )
+            "<div style='font-family:sans-serif;font-size:13px'>knots "
+            "<span class='explorer-knots'>"
+            f"({esc(self._knot_text(U))})</span>, degree "
+            f"{dgr}, {N.shape[1]} basis functions<br>"
+            f"domain [t<sub>{dgr}</sub>, t<sub>{len(U) - 1 - dgr}</sub>] = {esc(dom)}<br>"
+            f"support of N<sub>{i},{dgr}</sub>: [t<sub>{i}</sub>, "
+            f"t<sub>{i + dgr + 1}</sub>) = "
+            f"[{esc(value_text(U[i]))}, {esc(value_text(U[i + dgr + 1]))})<br>"
+            f"at t = {esc(value_text(s['t']))}: sum "
+            f"= <b class='explorer-point'>{esc(value_text(total, exact))}</b></div>"
+            + html_table(rows)
         )
 
     def _sync_controls(self):

@@ -25,15 +25,15 @@ class CasteljauExplorer(PointsExplorer):
         P = as_planar(BENSID_2_2 if points is None else points)
         self._snap = self._snap_for(P)
         super().__init__(
-            dict(
-                points=P,
-                t=t,
-                level=len(P) - 1,
-                trace=False,
-                construction=True,
-                hull=False,
-                snap=is_exact_array(P),
-            )
+            {
+                "points": P,
+                "t": t,
+                "level": len(P) - 1,
+                "trace": False,
+                "construction": True,
+                "hull": False,
+                "snap": is_exact_array(P),
+            }
         )
 
     def _normalize(self, name, value, state):

@@ -28,7 +28,9 @@ class DeBoorExplorer(SplineExplorer):
             a, b = bspline.domain(U, d)
             t = a + (b - a) / 2
         self._snap = self._snap_for(P)
-        super().__init__(dict(points=P, knots=U, degree=d, t=t, level=d, snap=is_exact_array(P)))
+        super().__init__(
+            {"points": P, "knots": U, "degree": d, "t": t, "level": d, "snap": is_exact_array(P)}
+        )
 
     def _normalize(self, name, value, state):
         if name == "level":

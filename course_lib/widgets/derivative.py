@@ -28,7 +28,14 @@ class DerivativeExplorer(PointsExplorer):
         P = as_planar(BENSID_2_3 if points is None else points, min_points=2)
         self._snap = self._snap_for(P)
         super().__init__(
-            dict(points=P, weights=weights, t=t, comb=True, comb_scale=1.0, snap=is_exact_array(P))
+            {
+                "points": P,
+                "weights": weights,
+                "t": t,
+                "comb": True,
+                "comb_scale": 1.0,
+                "snap": is_exact_array(P),
+            }
         )
 
     def _normalize(self, name, value, state):
@@ -144,15 +151,15 @@ class DerivativeExplorer(PointsExplorer):
         (A["point"],) = ax.plot([], [], **plotting.style("point"))
         # arrows as bare arrow patches: an annotation's arrow is also clipped against the box of
         # its (empty) text at every draw, twice the cost
-        arrow = dict(
-            arrowstyle="-|>",
-            mutation_scale=10,
-            color=pal["vermillion"],
-            lw=2,
-            shrinkA=0,
-            shrinkB=0,
-            zorder=7,
-        )
+        arrow = {
+            "arrowstyle": "-|>",
+            "mutation_scale": 10,
+            "color": pal["vermillion"],
+            "lw": 2,
+            "shrinkA": 0,
+            "shrinkB": 0,
+            "zorder": 7,
+        }
         A["tangent"] = ax.add_patch(FancyArrowPatch((0, 0), (0, 0), **arrow))
         (A["hodograph"],) = hx.plot([], [], **plotting.style("curve"))
         (A["hodograph_polygon"],) = hx.plot([], [], **plotting.style("polygon"))
@@ -245,16 +252,14 @@ class DerivativeExplorer(PointsExplorer):
             ktext = f"{float(k):.4g}"
         kind = "rational" if s["weights"] is not None else "polynomial"
         self._show_readout(
-            (
-                f"<div style='font-family:sans-serif;font-size:13px'>{kind} "
-                f"curve of degree {d['degree']}, "
-                f"t = {esc(value_text(s['t']))}<br>C(t) "
-                f"= <b class='explorer-point'>{esc(value_text(d['point'], exact))}</b>"
-                f"{esc(approx_text(d['point'], exact))}"
-                f"<br>C'(t) = <b>{esc(value_text(d['velocity'], exact))}</b> "
-                f"(drawn as C'(t)/{n} on the curve)"
-                f"<br>κ(t) = {esc(ktext)}</div>"
-            )
+            f"<div style='font-family:sans-serif;font-size:13px'>{kind} "
+            f"curve of degree {d['degree']}, "
+            f"t = {esc(value_text(s['t']))}<br>C(t) "
+            f"= <b class='explorer-point'>{esc(value_text(d['point'], exact))}</b>"
+            f"{esc(approx_text(d['point'], exact))}"
+            f"<br>C'(t) = <b>{esc(value_text(d['velocity'], exact))}</b> "
+            f"(drawn as C'(t)/{n} on the curve)"
+            f"<br>κ(t) = {esc(ktext)}</div>"
         )
 
     def _sync_controls(self):

@@ -21,7 +21,7 @@ class ElevationExplorer(PointsExplorer):
     def __init__(self, points=None, times=0):
         P = as_planar(BENITEZ_CUBIC if points is None else points)
         self._snap = self._snap_for(P)
-        super().__init__(dict(points=P, times=times, snap=is_exact_array(P)))
+        super().__init__({"points": P, "times": times, "snap": is_exact_array(P)})
 
     def _normalize(self, name, value, state):
         if name == "times":
@@ -85,14 +85,12 @@ class ElevationExplorer(PointsExplorer):
         A["elevated"].set_data(E[:, 0], E[:, 1])
         n = len(P) - 1
         self._show_readout(
-            (
-                "<div style='font-family:sans-serif'>degree "
-                f"{n} elevated {s['times']} time(s) to degree "
-                f"<b class='explorer-point'>{n + s['times']}</b></div>"
-                "<div style='max-height:300px;overflow:auto;font-family:monospace;font-size:12px'>"
-                + self._points_readout(d["elevated"], "P*").replace(", P*", "<br>P*")
-                + "</div>"
-            )
+            "<div style='font-family:sans-serif'>degree "
+            f"{n} elevated {s['times']} time(s) to degree "
+            f"<b class='explorer-point'>{n + s['times']}</b></div>"
+            "<div style='max-height:300px;overflow:auto;font-family:monospace;font-size:12px'>"
+            + self._points_readout(d["elevated"], "P*").replace(", P*", "<br>P*")
+            + "</div>"
         )
 
     def _sync_controls(self):
@@ -102,7 +100,7 @@ class ElevationExplorer(PointsExplorer):
         self._sync_play()
 
     def _play_to(self, f):
-        self._from_control(times=int(round(f * self.max_times)))
+        self._from_control(times=round(f * self.max_times))
 
     def _play_fraction(self):
         return self._state["times"] / self.max_times

@@ -30,7 +30,14 @@ class KnotInsertionExplorer(SplineExplorer):
             t = a + (b - a) / 2
         self._snap = self._snap_for(P)
         super().__init__(
-            dict(points=P, knots=U, degree=d, value=t, times=1, snap=is_exact_array(P))
+            {
+                "points": P,
+                "knots": U,
+                "degree": d,
+                "value": t,
+                "times": 1,
+                "snap": is_exact_array(P),
+            }
         )
 
     def _normalize(self, name, value, state):
@@ -202,17 +209,15 @@ class KnotInsertionExplorer(SplineExplorer):
                 f"{s['degree']}: b̂<sub>{k}</sub> = B(u) lies on the curve.</span>"
             )
         self._show_readout(
-            (
-                "<div style='font-family:sans-serif;font-size:13px'>insert "
-                f"u = {esc(value_text(s['value']))}, "
-                f"{d['times_used']} time(s); B(u) = <b class='explorer-point'>"
-                f"{esc(value_text(d['point'], exact))}</b>"
-                f"{esc(approx_text(d['point'], exact))}{note}<br>"
-                f"new knots ({esc(', '.join(value_text(v) for v in U))})</div>"
-                "<div style='font-family:monospace;font-size:12px;max-height:260px;overflow:auto'>"
-                + "<br>".join(items)
-                + "</div>"
-            )
+            "<div style='font-family:sans-serif;font-size:13px'>insert "
+            f"u = {esc(value_text(s['value']))}, "
+            f"{d['times_used']} time(s); B(u) = <b class='explorer-point'>"
+            f"{esc(value_text(d['point'], exact))}</b>"
+            f"{esc(approx_text(d['point'], exact))}{note}<br>"
+            f"new knots ({esc(', '.join(value_text(v) for v in U))})</div>"
+            "<div style='font-family:monospace;font-size:12px;max-height:260px;overflow:auto'>"
+            + "<br>".join(items)
+            + "</div>"
         )
 
     def _sync_controls(self):

@@ -48,8 +48,10 @@ def esc(x) -> str:
 def html_table(rows, header=None, caption=None):
     """Small HTML table (cells are already-escaped HTML)."""
     out = [
-        '<table class="explorer-table" '
-        'style="border-collapse:collapse;font-size:12px;font-family:monospace">'
+        (
+            '<table class="explorer-table" '
+            'style="border-collapse:collapse;font-size:12px;font-family:monospace">'
+        )
     ]
     if caption:
         out.append(f'<caption style="text-align:left;font-family:sans-serif">{caption}</caption>')

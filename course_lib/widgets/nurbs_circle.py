@@ -25,15 +25,15 @@ class NurbsExplorer(PointsExplorer):
         P, w, U, d = nurbs.circle(kind=kind)
         self._snap = self._snap_for(P)
         super().__init__(
-            dict(
-                kind=kind,
-                points=P,
-                weights=w,
-                knots=U,
-                degree=d,
-                t=sympy.Rational(1, 8),
-                snap=True,
-            )
+            {
+                "kind": kind,
+                "points": P,
+                "weights": w,
+                "knots": U,
+                "degree": d,
+                "t": sympy.Rational(1, 8),
+                "snap": True,
+            }
         )
 
     def _normalize(self, name, value, state):
@@ -188,15 +188,13 @@ class NurbsExplorer(PointsExplorer):
             for i, (v, p) in enumerate(zip(s["weights"], s["points"]))
         ]
         self._show_readout(
-            (
-                "<div style='font-family:sans-serif;font-size:13px'>t "
-                f"= {esc(value_text(s['t']))}: "
-                f"B(t) = <b class='explorer-point'>{esc(value_text(pt, exact))}</b>"
-                f"{esc(approx_text(pt, exact))}, "
-                f"x² + y² = {esc(value_text(radius2, exact))}<br>"
-                f"knots ({esc(', '.join(value_text(v) for v in s['knots']))}), "
-                f"degree {s['degree']}</div>" + html_table(rows, header=["", "weight", "point"])
-            )
+            "<div style='font-family:sans-serif;font-size:13px'>t "
+            f"= {esc(value_text(s['t']))}: "
+            f"B(t) = <b class='explorer-point'>{esc(value_text(pt, exact))}</b>"
+            f"{esc(approx_text(pt, exact))}, "
+            f"x² + y² = {esc(value_text(radius2, exact))}<br>"
+            f"knots ({esc(', '.join(value_text(v) for v in s['knots']))}), "
+            f"degree {s['degree']}</div>" + html_table(rows, header=["", "weight", "point"])
         )
 
     def _sync_controls(self):

@@ -24,7 +24,7 @@ class SubdivisionExplorer(PointsExplorer):
     def __init__(self, points=None, tau=0.5, depth=0):
         P = as_planar(BENSID_2_2 if points is None else points)
         self._snap = self._snap_for(P)
-        super().__init__(dict(points=P, tau=tau, depth=depth, snap=is_exact_array(P)))
+        super().__init__({"points": P, "tau": tau, "depth": depth, "snap": is_exact_array(P)})
 
     def _normalize(self, name, value, state):
         if name == "tau":
@@ -143,19 +143,17 @@ class SubdivisionExplorer(PointsExplorer):
         exact = is_exact_array(d["left"])
         count = len(d["left_pieces"]) + len(d["right_pieces"])
         self._show_readout(
-            (
-                "<div style='font-family:sans-serif'>τ "
-                f"= {esc(value_text(s['tau']))}, depth {s['depth']}: "
-                f"{count} polygons<br>split point C(τ) = "
-                f"<b class='explorer-point'>{esc(value_text(d['right'][0], exact))}</b>"
-                f"{esc(approx_text(d['right'][0], exact))}</div>"
-                + html_table(
-                    [
-                        ["left", esc(value_text(d["left"], exact))],
-                        ["right", esc(value_text(d["right"], exact))],
-                    ],
-                    caption="control points of the two halves",
-                )
+            "<div style='font-family:sans-serif'>τ "
+            f"= {esc(value_text(s['tau']))}, depth {s['depth']}: "
+            f"{count} polygons<br>split point C(τ) = "
+            f"<b class='explorer-point'>{esc(value_text(d['right'][0], exact))}</b>"
+            f"{esc(approx_text(d['right'][0], exact))}</div>"
+            + html_table(
+                [
+                    ["left", esc(value_text(d["left"], exact))],
+                    ["right", esc(value_text(d["right"], exact))],
+                ],
+                caption="control points of the two halves",
             )
         )
 

@@ -35,7 +35,7 @@ class WeightsExplorer(PointsExplorer):
         if weights is None:
             weights = [1] * len(P)
         self._snap = self._snap_for(P)
-        super().__init__(dict(points=P, weights=weights, snap=is_exact_array(P)))
+        super().__init__({"points": P, "weights": weights, "snap": is_exact_array(P)})
 
     def _normalize(self, name, value, state):
         if name == "weights":
@@ -186,11 +186,9 @@ class WeightsExplorer(PointsExplorer):
             )
         )
         self._show_readout(
-            (
-                f"<div style='font-family:sans-serif'>C(1/2) = <b class='explorer-point'>"
-                f"{esc(value_text(d['shoulder'], is_exact_value(d['shoulder'])))}</b>{conic}<br>"
-                f"{self._points_readout(s['points'])}</div>" + html_table(rows, caption="weights")
-            )
+            f"<div style='font-family:sans-serif'>C(1/2) = <b class='explorer-point'>"
+            f"{esc(value_text(d['shoulder'], is_exact_value(d['shoulder'])))}</b>{conic}<br>"
+            f"{self._points_readout(s['points'])}</div>" + html_table(rows, caption="weights")
         )
 
     def _sync_controls(self):
