@@ -245,3 +245,15 @@ def test_printed_nurbs_points_with_corrected_knots_do_not_verify():
     w = [1, F(1, 2), F(1, 2), 1, F(1, 2), F(1, 2), 1]
     U = [0, 0, 0, F(1, 4), F(1, 2), F(1, 2), F(3, 4), 1, 1, 1]
     assert S.nurbs_circle((P, w, U)).verify() is False
+
+
+def test_the_package_keeps_the_names_of_the_single_module():
+    assert all(hasattr(S, name) for name in S.__all__)
+    assert set(S.TOPICS) == {"bernstein", "bezier", "rational", "bspline"}
+    # the names the benchmarks and older tests used
+    aliases = {
+        "_bpoly": S.common.bernstein_poly,
+        "_BENSID_CUBIC_M": S.bernstein.BENSID_CUBIC_M,
+        "_text_example_4_1": S.bspline.example_4_1_as_printed,
+    }
+    assert all(getattr(S, alias) is target for alias, target in aliases.items())
