@@ -90,3 +90,12 @@ def test_the_package_keeps_the_names_of_the_single_module():
         "_shading_bands": basis.shading_bands,
     }
     assert all(getattr(W, alias) is target for alias, target in aliases.items())
+
+
+def test_a_tuning_constant_set_on_the_package_is_the_one_the_explorers_read(monkeypatch):
+    from course_lib.widgets import base
+
+    monkeypatch.setattr(W, "MIN_FRAME_S", 0.0)
+    assert base.MIN_FRAME_S == 0.0
+    monkeypatch.undo()
+    assert base.MIN_FRAME_S == W.MIN_FRAME_S > 0

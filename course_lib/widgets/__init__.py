@@ -40,14 +40,18 @@ encoder), :mod:`~course_lib.widgets.markup` (HTML of the readouts),
 :mod:`~course_lib.widgets.values`
 (state values and :func:`parse_knots`), :mod:`~course_lib.widgets.data` (the texts' default data),
 :mod:`~course_lib.widgets.splines` (shared by the de Boor and knot insertion explorers) and one
-module per explorer. Everything public is importable from ``course_lib.widgets``; the tuning
-constants (``MIN_FRAME_S``, ``READOUT_S``, ``PICK_RADIUS``) are read where they are defined, in
-:mod:`~course_lib.widgets.base`.
+module per explorer. Everything public is importable from ``course_lib.widgets``. The tuning
+constants ``MIN_FRAME_S``, ``READOUT_S`` and ``PICK_RADIUS`` are read in
+:mod:`~course_lib.widgets.base`; setting one on the package (``widgets.MIN_FRAME_S = 0``, as the
+frame benchmark does) sets it there too.
 """
 
 from __future__ import annotations
 
-from . import basis, png
+import sys
+import types
+
+from . import base, basis, png
 from .base import CURVE_SAMPLES as CURVE_SAMPLES
 from .base import MIN_FRAME_S as MIN_FRAME_S
 from .base import PICK_RADIUS as PICK_RADIUS
@@ -105,3 +109,17 @@ __all__ = [
 _png = png.encode_png
 _deflate = png.deflate_function
 _shading_bands = basis.shading_bands
+
+_TUNING = ("MIN_FRAME_S", "READOUT_S", "PICK_RADIUS")
+
+
+class _Package(types.ModuleType):
+    """The package's module type: setting a tuning constant on it sets the one base reads."""
+
+    def __setattr__(self, name, value):
+        if name in _TUNING:
+            setattr(base, name, value)
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package
