@@ -4,8 +4,7 @@ Each public function builds one :class:`Derivation`: a title, the seed section i
 list of intermediate expressions a student should see, and a *check*, the last step of the proof,
 an expression that must reduce to 0 (or a boolean that must be true). :meth:`Derivation.verify`
 reduces the check with exact algebra (expand, powsimp, cancel, combsimp; ``simplify`` only as a
-last
-resort) and returns True or False; it never falls back on floating point.
+last resort) and returns True or False; it never falls back on floating point.
 
 Scope. An identity proved with a symbolic degree :math:`n` (and symbolic index :math:`i`,
 parameter :math:`t`, points and weights) has scope ``"general n"``. When sympy cannot handle the

@@ -532,8 +532,7 @@ def bernstein_integral(claimed=None):
     function
     :math:`B(i+1,k+1) = \frac{i!\,k!}{(i+k+1)!}` satisfies this recurrence and the start
     :math:`I(i+k, 0) = \frac{1}{i+k+1}` (``combsimp``), so :math:`I(i,k) = B(i+1,k+1)` by induction
-    on
-    k, and :math:`\binom{n}{i}B(i+1, n-i+1) = \frac{1}{n+1}`.
+    on k, and :math:`\binom{n}{i}B(i+1, n-i+1) = \frac{1}{n+1}`.
 
     Notes §2.13 (integrating Bernstein polynomials).
 

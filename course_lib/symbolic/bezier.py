@@ -334,8 +334,7 @@ def bezier_derivatives(factor=None, degrees=DEFAULT_DEGREES):
     :math:`n(b_1 - b_0)`, :math:`n(b_n - b_{n-1})`. The differences come from
     :func:`course_lib.bezier.forward_differences` on symbolic points, and both sides are compared
     coefficient by coefficient in the points. The intermediate points :math:`b_i^{n-r}(t)` are
-    linear
-    in the control points, so (2.3) is checked on each unit vector :math:`b = e_j` with
+    linear in the control points, so (2.3) is checked on each unit vector :math:`b = e_j` with
     :func:`course_lib.bezier.de_casteljau_levels` (the coefficient of :math:`b_j`).
 
     Bensid théorème 2.1, corollaires 2.1 (2.2) and 2.2 (2.3), définition 2.1, §2.7.2; Notes §2.5.
@@ -539,10 +538,9 @@ def explicit_curve(degrees=DEFAULT_DEGREES):
     x = t).
 
     With :math:`z = t/(1-t)`, ``sympy.summation`` gives :math:`\sum_i i\binom{n}{i}z^i =
-    nz(1+z)^{n-1}`,
-    so the sum is :math:`\frac{(1-t)^n}{n}\,n\frac{t}{1-t}\big(\frac{1}{1-t}\big)^{n-1} = t`. For
-    each
-    degree the x-coordinates of :func:`course_lib.bezier.explicit_points` are also summed with
+    nz(1+z)^{n-1}`, so the sum is
+    :math:`\frac{(1-t)^n}{n}\,n\frac{t}{1-t}\big(\frac{1}{1-t}\big)^{n-1} = t`. For each degree the
+    x-coordinates of :func:`course_lib.bezier.explicit_points` are also summed with
     :func:`course_lib.bezier.bernstein_sum`.
 
     Notes §2.12.
@@ -795,8 +793,7 @@ def cubic_circle_error(lam=None):
     of :math:`|x^2 + y^2 - 1|` on [0, 1].
 
     :func:`course_lib.bezier.de_casteljau` at t = 1/2 on :math:`(1,0), (1,\lambda), (\lambda,1),
-    (0,1)`
-    with a symbolic :math:`\lambda` gives :math:`((4+3\lambda)/8, (4+3\lambda)/8)`; solving
+    (0,1)` with a symbolic :math:`\lambda` gives :math:`((4+3\lambda)/8, (4+3\lambda)/8)`; solving
     :math:`(4+3\lambda)/8 = \sqrt2/2` gives :math:`\lambda`. Then
     :math:`f(t) = x^2 + y^2 - 1 = 8(3 - 2\sqrt2)^2\,t^2(1-t)^2(t-\tfrac12)^2 \ge 0`; the roots of
     :math:`f'` are found exactly (sympy.roots), the maximum is

@@ -405,9 +405,8 @@ def boehm_knot_insertion(alpha=None, inserted=DEFAULT_INSERTIONS):
     For the knot vector of exemple 5.4, (0, 0, 0, 1, 3, 3, 3), degree 2 and symbolic control points
     :math:`b_0, \dots, b_3`, each knot of ``inserted`` is inserted with
     :func:`course_lib.bspline.insert_knot`; the old and the new curve are compared on every span of
-    the
-    new knot vector. Bensid lemme 5.2 (each old basis function as a combination of the new ones) is
-    checked on every span too.
+    the new knot vector. Bensid lemme 5.2 (each old basis function as a combination of the new
+    ones) is checked on every span too.
 
     Bensid lemme 5.2, théorème 5.1, exemple 5.4.
 
@@ -543,9 +542,8 @@ def de_boor_cox_de_boor(alpha=None):
     recursion :math:`b_i^j = (1-\alpha_i^j)b_{i-1}^{j-1} + \alpha_i^j b_i^{j-1}`,
     :math:`\alpha_i^j = \frac{t - t_i}{t_{i+d-j+1} - t_i}`, is run on the spans [4, 5) and [5, 7);
     every level j satisfies lemme 5.1, :math:`B(t) = \sum_{i=r-d+j}^{r} b_i^j N_{i,d-j}(t)`, and
-    the
-    last one is the curve. :func:`course_lib.bspline.de_boor` (symbolic points, exact t) agrees at
-    t = 17/4 and t = 6; the exact values of exemple 5.3 are compared with the printed ones.
+    the last one is the curve. :func:`course_lib.bspline.de_boor` (symbolic points, exact t) agrees
+    at t = 17/4 and t = 6; the exact values of exemple 5.3 are compared with the printed ones.
 
     Bensid §5.5, lemme 5.1, exemple 5.3.
 
@@ -567,8 +565,7 @@ def de_boor_cox_de_boor(alpha=None):
     Examples
     --------
     >>> de_boor_cox_de_boor().verify()
-    True
-    >>> de_boor_cox_de_boor(lambda x, U, i, j, d: (x - U[i]) / (U[i + d + 1] - U[i])).verify()
+    True >>> de_boor_cox_de_boor(lambda x, U, i, j, d: (x - U[i]) / (U[i + d + 1] - U[i])).verify()
     False
     """
     alpha = as_function(alpha, "alpha") or (
@@ -642,11 +639,10 @@ def nurbs_circle(data=None):
     :math:`x^2 + y^2 = 1` exactly on every span.
 
     The data come from :func:`course_lib.nurbs.circle`: points (1,0), (1,1), (-1,1), (-1,0),
-    (-1,-1),
-    (1,-1), (1,0), weights 1, 1/2, 1/2, 1, 1/2, 1/2, 1, knots (0,0,0,1/4,1/2,1/2,3/4,1,1,1), degree
-    2.
-    On each span the numerators :math:`\sum w_i x_i N_{i,2}`, :math:`\sum w_i y_i N_{i,2}` and the
-    denominator :math:`\sum w_i N_{i,2}` (:func:`course_lib.bspline.basis_piecewise`) satisfy
+    (-1,-1), (1,-1), (1,0), weights 1, 1/2, 1/2, 1, 1/2, 1/2, 1, knots
+    (0,0,0,1/4,1/2,1/2,3/4,1,1,1), degree 2. On each span the numerators :math:`\sum w_i x_i
+    N_{i,2}`, :math:`\sum w_i y_i N_{i,2}` and the denominator :math:`\sum w_i N_{i,2}`
+    (:func:`course_lib.bspline.basis_piecewise`) satisfy
     :math:`X^2 + Y^2 - W^2 \equiv 0`; :func:`course_lib.nurbs.de_boor` agrees at t = 1/8. Bensid's
     printed data are checked against the knot count and the start point.
 

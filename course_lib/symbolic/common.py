@@ -213,9 +213,8 @@ def zero_vector(residuals):
 
 def vanishing_tail(x=None, at=0):
     """First and second derivatives at ``at`` (0 or 1) of :math:`(x - at)^{j+3} g(x)` for any
-    smooth g
-    (j >= 0): both 0. This is why only three Bernstein terms matter for derivatives of order <= 2
-    at an
+    smooth g (j >= 0): both 0. This is why only three Bernstein terms matter for derivatives of
+    order <= 2 at an
     end point. At ``at = 1`` the variable :math:`y = 1 - x` is used (:math:`d/dx = -d/dy`)."""
     x = t if x is None else x
     g = sympy.Function("g")

@@ -2,8 +2,7 @@
 table) and the exact reduction of a check to True or False.
 
 A check is reduced with exact algebra only (expand, powsimp, cancel, combsimp; ``simplify`` only as
-a
-last resort): it is proved or it is not, never by floating point.
+a last resort): it is proved or it is not, never by floating point.
 """
 
 from __future__ import annotations

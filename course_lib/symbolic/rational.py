@@ -68,8 +68,7 @@ def rational_endpoint_tangent(claimed=None):
     Only the first terms of the numerator :math:`\sum w_i P_i B_i^n` and the denominator
     :math:`d = \sum w_i B_i^n` matter at t = 0 (the others contain :math:`t^2`); the quotient rule
     :math:`\dot x(0) = (d(0)\dot x_n(0) - \dot d(0)x_n(0))/d(0)^2` is applied with a symbolic
-    degree
-    to points :math:`P_k = (x_k, y_k)`.
+    degree to points :math:`P_k = (x_k, y_k)`.
 
     Notes §2.9; Bensid §3.5.3.
 
@@ -179,8 +178,7 @@ def rational_endpoint_curvature(claimed=None):
     ----------
     claimed : sympy expression, optional
         The claimed curvature in the symbols ``n`` (positive integer), ``w0``, ``w1``, ``w2``,
-        ``a``,
-        ``h`` (positive).
+        ``a``, ``h`` (positive).
 
     Returns
     -------
@@ -289,8 +287,7 @@ def rational_reparametrization(new_weights=None, degrees=DEFAULT_DEGREES):
                 f"new_weights must return {d + 1} weights for degree {d}; got {len(v)}."
             )
         # B_k^n(t(u)) s^n with t = N/s, 1 - t = (s - N)/s: binom(n, k) N^k (s - N)^(n-k), a
-        # polynomial in u
-        # and b, compared with its closed form binom(n, k) (bu)^k (1-u)^(n-k)
+        # polynomial in u and b, compared with its closed form binom(n, k) (bu)^k (1-u)^(n-k)
         Np, Sp = sympy.Poly(b * u, *gens), sympy.Poly(s, *gens)
         scaled = [Np**k * (Sp - Np) ** (d - k) * math.comb(d, k) for k in range(d + 1)]
         res = [
@@ -348,11 +345,9 @@ def rational_derivatives_leibniz(binomials=None, degrees=range(1, 5), orders=3):
 
     Direct differentiation of the quotient by the quotient rule keeps :math:`B^{(k)} = N_k/w^{k+1}`
     with :math:`N_0 = p` and :math:`N_{k+1} = N_k' w - (k+1) N_k w'`. For each degree in
-    ``degrees``
-    and each r <= ``orders``, with symbolic weights, control values and t, the formula times
-    :math:`w^{r+1}` is expanded and compared with :math:`N_r` (polynomials in t, the weights and
-    the
-    control values). :func:`course_lib.rational.rational_derivatives` is compared with
+    ``degrees`` and each r <= ``orders``, with symbolic weights, control values and t, the formula
+    times :math:`w^{r+1}` is expanded and compared with :math:`N_r` (polynomials in t, the weights
+    and the control values). :func:`course_lib.rational.rational_derivatives` is compared with
     :math:`N_r/w^{r+1}` on exact data (weights 1, 2, 1/3, 3/2, 5 and values 0, 3, -1, 2, 7/2,
     truncated to the degree) at t = 0, 1/5, 1/3, 1/2, 3/4, 1: on symbolic input its simplification
     of the quotients is too slow for the time budget of the course.
@@ -499,8 +494,7 @@ def rational_quarter_circle(weights=None):
     :math:`x^2 + y^2 = 1`.
 
     The curve is computed with :func:`course_lib.rational.rational_de_casteljau` at a symbolic t
-    and
-    compared with the numerator and denominator printed by the text; :math:`x^2 + y^2 - 1` is
+    and compared with the numerator and denominator printed by the text; :math:`x^2 + y^2 - 1` is
     cancelled to 0. With :math:`t = \tan(\theta/2)` it is :math:`(\cos\theta, \sin\theta)`.
 
     Bensid exemple 3.2 (figure 3.2), exemple 3.3.
@@ -679,8 +673,7 @@ def full_circle_degree5(points=None, weights=None):
     :math:`|\sum w_i P_i B_i^5|^2 - (\sum w_i B_i^5)^2 \equiv 0` gives 10 coefficient equations in
     :math:`x_1, y_1, x_2, y_2`, solved by ``sympy.solve``: the constant curve and
     :math:`(1, \pm 4), (-3, \pm 2)`. The points of :func:`course_lib.rational.full_circle_degree5`
-    are
-    then verified: they satisfy the identity, the curve is closed, the angle increases
+    are then verified: they satisfy the identity, the curve is closed, the angle increases
     (:math:`xy' - yx'` has no root in [0, 1]) and the curve meets its start point only at t = 0 and
     t = 1 (exact root counts), so it runs round the circle exactly once.
 

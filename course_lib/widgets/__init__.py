@@ -23,11 +23,10 @@ is active, also when a notebook runs without a browser). A change of a control c
 artists in place (``set_data``, ``set_offsets``, ``set_segments``, ``set_text``) before asking the
 canvas to redraw. Control points (and knots) can be dragged with the mouse; a *snap* box, on by
 default for exact input, rounds dragged coordinates to a dyadic grid so that the results stay
-exact.
-Values are printed exactly (``course_lib.fmt``) when the input is exact and as decimals otherwise.
-Parameters (t, τ, a knot to insert) given as floats are read as the decimals they show, like slider
-values (0.3 is 3/10), so exact control points give exact readouts; float control points give
-floats.
+exact. Values are printed exactly (``course_lib.fmt``) when the input is exact and as decimals
+otherwise. Parameters (t, τ, a knot to insert) given as floats are read as the decimals they show,
+like slider values (0.3 is 3/10), so exact control points give exact readouts; float control points
+give floats.
 
 Every explorer has a Reset button and exposes its state: ``explorer.state()`` (a dict), the state
 entries as attributes (``explorer.points``, ``explorer.t``, ...), ``explorer.fig``,

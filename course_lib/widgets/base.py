@@ -51,8 +51,7 @@ class Explorer:
 
     Subclasses define ``_normalize`` (validate one state entry), ``_compute`` (call the pure
     functions, return the derived values), ``_build`` (axes, artists, controls), ``_draw`` (update
-    the
-    artists), ``_sync_controls``, ``_handles`` (what can be dragged) and ``_drag_to``
+    the artists), ``_sync_controls``, ``_handles`` (what can be dragged) and ``_drag_to``
     (:class:`PointsExplorer` defines the last two for control points). Play sweeps the state entry
     named by ``played`` over ``_played_range()`` (0 to 1 by default, rounded to ``played_step``);
     an explorer that plays something else defines ``_play_to`` and ``_play_fraction``.
@@ -379,11 +378,9 @@ class Explorer:
 
     def _play(self, steps=None, interval=None):
         """The Play control. Its buttons start and stop the animation, but the frames are timed
-        here, in
-        the kernel: a Play widget stepping itself waits for the kernel to acknowledge each step
-        before
-        it sends the next, which caps the animation at the round-trip rate (about 15 steps per
-        second
+        here, in the kernel: a Play widget stepping itself waits for the kernel to acknowledge each
+        step before it sends the next, which caps the animation at the round-trip rate (about 15
+        steps per second
         in JupyterLab on a small machine)."""
         import ipywidgets as W
 
@@ -686,8 +683,7 @@ class Explorer:
         """Draggable handles in CSS pixels from the canvas's top-left corner (for UI tests).
 
         Returns a list of dicts ``{"name", "index", "x", "y", "horizontal", "data"}`` (``data``:
-        the
-        handle's coordinates in the axes).
+        the handle's coordinates in the axes).
         """
         for ax in self.fig.axes:
             ax.apply_aspect()

@@ -156,12 +156,9 @@ class BasisExplorer(Explorer):
         return {"values_at_t": d["at_t"], "domain": d["domain"]}
 
     def _build(self):
-        from matplotlib.collections import LineCollection, PolyCollection
-
         # Only the knot axis has labels (the knot values), drawn by _label_knots with their own
-        # ticks:
-        # matplotlib's tick machinery (locator, formatter, label boxes of every axes sharing x)
-        # tripled the time of a frame.
+        # ticks: matplotlib's tick machinery (locator, formatter, label boxes of every axes
+        # sharing x) tripled the time of a frame.
         self.fig.subplots_adjust(0.02, 0.08, 0.98, 0.99, hspace=0.02)
         gs = self.fig.add_gridspec(2, 1, height_ratios=(4, 1))
         ax = self.ax = self.fig.add_subplot(gs[0])
@@ -174,6 +171,23 @@ class BasisExplorer(Explorer):
             kx.spines[side].set_visible(False)
         self.knot_labels = []  # (x, text) of each label under the knot axis
         self._label_paths = {}
+        self._build_functions(ax)
+        self._build_knot_axis(kx)
+        pal = plotting.PALETTE
+        self._set_legend(
+            [
+                ("N_i,d", pal["blue"], False),
+                ("selected N_i,d", pal["vermillion"], False),
+                ("sum", pal["black"], True),
+                ("support of the selected one", pal["yellow"], False),
+            ]
+        )
+        self._build_controls()
+
+    def _build_functions(self, ax):
+        """The artists of the basis functions' axes."""
+        from matplotlib.collections import LineCollection, PolyCollection
+
         A, pal = self.artists, plotting.PALETTE
         A["zero"] = ax.axhline(0, **plotting.style("grid"))
         A["one"] = ax.axhline(1, **plotting.style("grid"))
@@ -197,14 +211,18 @@ class BasisExplorer(Explorer):
         (A["cursor_points"],) = ax.plot(
             [], [], ls="", marker="o", ms=np.sqrt(26), mew=0, color=pal["black"], zorder=6
         )  # a line's markers: see SubdivisionExplorer._build
+
+    def _build_knot_axis(self, kx):
+        """The artists of the knot axis: ticks, labels and the draggable knots."""
+        from matplotlib.collections import LineCollection, PathCollection
+        from matplotlib.transforms import Affine2D
+
+        A, pal = self.artists, plotting.PALETTE
         A["knot_ticks"] = kx.add_collection(
             LineCollection([], colors=pal["black"], lw=0.8, transform=kx.get_xaxis_transform())
         )
         # the labels as glyph outlines, one collection for all: a text artist is rasterized by
         # FreeType at every draw (0.7 ms each, a third of a dragged frame with seven knots)
-        from matplotlib.collections import PathCollection
-        from matplotlib.transforms import Affine2D
-
         A["knot_labels"] = kx.add_collection(
             PathCollection(
                 [],
@@ -220,14 +238,9 @@ class BasisExplorer(Explorer):
         (A["knot_selected"],) = kx.plot(
             [], [], marker="o", ms=14, mfc="none", mec=pal["vermillion"], mew=2, ls=""
         )
-        self._set_legend(
-            [
-                ("N_i,d", pal["blue"], False),
-                ("selected N_i,d", pal["vermillion"], False),
-                ("sum", pal["black"], True),
-                ("support of the selected one", pal["yellow"], False),
-            ]
-        )
+
+    def _build_controls(self):
+        """The sliders, the knot text, the knot buttons and the snap box."""
         import ipywidgets as W
 
         U = self._state["knots"]
@@ -454,15 +467,12 @@ def basis_explorer(knots=None, degree=2, selected=0):
     r"""Explore the B-spline basis functions :math:`N_{i,d}` of an editable knot vector.
 
     All basis functions (Cox–de Boor recursion, :func:`course_lib.plotting.basis_samples`) and
-    their
-    sum (1 on the domain :math:`[t_d, t_{m-d}]`, lightly shaded; Bensid §4.3.4) are drawn; the
-    support :math:`[t_i, t_{i+d+1})` of the selected :math:`N_{i,d}` is highlighted (Bensid
+    their sum (1 on the domain :math:`[t_d, t_{m-d}]`, lightly shaded; Bensid §4.3.4) are drawn;
+    the support :math:`[t_i, t_{i+d+1})` of the selected :math:`N_{i,d}` is highlighted (Bensid
     §4.3.1). Knots are markers on the knot axis below, stacked when repeated: drag them, or change
     the multiplicity of knot j with *duplicate* / *remove*, insert a knot at the cursor t, or type
-    a
-    whole knot vector (exact entries such as ``1/3`` or ``2.5``). Invalid input shows a message in
-    the
-    widget. The cursor t (slider and play button) prints the values :math:`N_{i,d}(t)`
+    a whole knot vector (exact entries such as ``1/3`` or ``2.5``). Invalid input shows a message
+    in the widget. The cursor t (slider and play button) prints the values :math:`N_{i,d}(t)`
     (:func:`course_lib.bspline.basis_all`), exactly for exact knots. Bensid exemple 4.1 (default).
 
     Parameters

@@ -28,9 +28,8 @@ def canvas_class():
         The protocol is ipympl's: after a redraw the front end receives either the full image or,
         when nothing is transparent, a "diff" image in which unchanged pixels are 0. Pillow's PNG
         encoder chooses a row filter by trying all five, which for a 560 x 380 frame costs more
-        than
-        drawing the figure (7 ms against 4.5, at zlib level 1); unfiltered rows compress as well on
-        these flat images, in about 2 ms with zlib and 0.4 ms with ISA-L (see
+        than drawing the figure (7 ms against 4.5, at zlib level 1); unfiltered rows compress as
+        well on these flat images, in about 2 ms with zlib and 0.4 ms with ISA-L (see
         :func:`deflate_function`).
         Falls back to the inherited method if the canvas lacks the expected attributes. While the
         footer is hidden, the toolbar's messages (the pointer's coordinates after each mouse move)
@@ -39,10 +38,9 @@ def canvas_class():
 
         def send_json(self, content):
             # matplotlib's toolbar puts the pointer's coordinates in the canvas's footer after
-            # every
-            # mouse move; the explorers hide the footer, so that message (one more widget update
-            # for
-            # the browser per move, during a drag as often as the frames) would go nowhere.
+            # every mouse move; the explorers hide the footer, so that message (one more widget
+            # update for the browser per move, during a drag as often as the frames) would go
+            # nowhere.
             if content.get("type") == "message" and not self.footer_visible:
                 return
             super().send_json(content)

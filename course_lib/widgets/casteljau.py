@@ -201,10 +201,8 @@ def casteljau_explorer(points=None, t=0.5):
     A t slider (from -0.5 to 1.5, so that the extrapolation outside [0, 1] of Notes §2.2 can be
     seen) with a play button, a *level* slider that reveals the levels :math:`r = 1, \dots, n` one
     at a time, toggles for the construction lines, the trace of the curve from 0 to t and the
-    convex
-    hull, and draggable control points. The triangle of points is printed beside the figure,
-    exactly
-    for exact input. The values come from :func:`course_lib.bezier.de_casteljau_levels` and
+    convex hull, and draggable control points. The triangle of points is printed beside the figure,
+    exactly for exact input. The values come from :func:`course_lib.bezier.de_casteljau_levels` and
     :func:`course_lib.bezier.evaluate`. Bensid §2.4, exemple 2.2 (the default cubic); Benítez §3.
 
     Parameters

@@ -216,8 +216,7 @@ def deboor_explorer(points=None, knots=None, degree=3, t=None):
     -------
     DeBoorExplorer
         State entries ``points``, ``knots``, ``degree``, ``t``, ``level``, ``snap``; ``state()``
-        adds
-        ``point``, ``span`` and ``table`` (a :class:`course_lib.bspline.DeBoorTable`).
+        adds ``point``, ``span`` and ``table`` (a :class:`course_lib.bspline.DeBoorTable`).
 
     Raises
     ------

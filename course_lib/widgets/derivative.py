@@ -284,9 +284,8 @@ def derivative_explorer(points=None, weights=None, t=0.3):
     hodograph is not a Bézier curve of degree n - 1, so only its curve is drawn. The readout prints
     :math:`C(t)` and :math:`C'(t)`, exactly for exact input, and :math:`\kappa(t)` as a decimal
     (:func:`course_lib.bezier.curvature`, :func:`course_lib.rational.rational_curvature` on the
-    float
-    points: the exact value is a square root that is slow to simplify at every frame; call those
-    functions with exact input to get it).
+    float points: the exact value is a square root that is slow to simplify at every frame; call
+    those functions with exact input to get it).
 
     Parameters
     ----------

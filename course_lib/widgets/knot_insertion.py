@@ -240,8 +240,7 @@ def knot_insertion_explorer(points=None, knots=None, degree=3, t=None):
     and the curve before and after (drawn twice: they coincide). New control points are printed in
     bold. When u reaches multiplicity :math:`d` a control point lands on the curve
     (:func:`course_lib.plotting.point_on_curve_index`); it is starred. The *insert* button makes
-    the
-    insertion permanent so that knots can be inserted one after another; the multiplicity never
+    the insertion permanent so that knots can be inserted one after another; the multiplicity never
     exceeds :math:`d + 1`. Bensid théorème 5.1, exemple 5.4.
 
     Parameters

@@ -9,8 +9,7 @@ import numpy as np
 def deflate_function():
     """The function that compresses a frame's rows into a zlib stream (RFC 1950): ISA-L's
     (package ``isal``, a course dependency) when it imports, else the standard library's. At level
-    1
-    ISA-L takes about a sixth of zlib's time on an explorer's frame (0.5 against 3.2 ms for
+    1 ISA-L takes about a sixth of zlib's time on an explorer's frame (0.5 against 3.2 ms for
     760 x 360 pixels) for a stream a tenth smaller; any zlib decoder reads either."""
     global _DEFLATE
     if _DEFLATE is None:

@@ -78,8 +78,7 @@ class SubdivisionExplorer(PointsExplorer):
         A["right"] = ax.add_collection(LineCollection([], color=pal["sky"], lw=1.6, zorder=6))
         # points of one colour as a line's markers, not a scatter: before it draws, a scatter of
         # one marker measures the marker's outline (Path.get_extents through every Bezier segment
-        # of
-        # a circle), 1.7 ms a frame; a line stamps its marker without that
+        # of a circle), 1.7 ms a frame; a line stamps its marker without that
         (A["left_points"],) = ax.plot(
             [],
             [],
