@@ -565,7 +565,9 @@ def de_boor_cox_de_boor(alpha=None):
     Examples
     --------
     >>> de_boor_cox_de_boor().verify()
-    True >>> de_boor_cox_de_boor(lambda x, U, i, j, d: (x - U[i]) / (U[i + d + 1] - U[i])).verify()
+    True
+    >>> wrong = lambda x, U, i, j, d: (x - U[i]) / (U[i + d + 1] - U[i])
+    >>> de_boor_cox_de_boor(wrong).verify()
     False
     """
     alpha = as_function(alpha, "alpha") or (
