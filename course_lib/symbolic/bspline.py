@@ -398,6 +398,56 @@ def _curve_on_span(points, knots, d, span):
 DEFAULT_INSERTIONS = (2, 1, Rational(1, 2))
 
 
+def _inserted(b, U, d, th, alpha):
+    """Control points and knots after inserting ``th`` once: by the course's
+    :func:`course_lib.bspline.insert_knot` when ``alpha`` is None, else by Boehm's formula with
+    ``alpha(th, U, k, d)``."""
+    if alpha is None:
+        newP, newU = bsp.insert_knot(b, list(U), d, th)
+        return list(newP), tuple(newU)
+    s = (
+        max(k for k in range(len(U) - 1) if U[k] <= th and U[k] < U[k + 1])
+        if th < U[-1]
+        else len(U) - d - 2
+    )
+    newU = tuple(U[: s + 1]) + (th,) + tuple(U[s + 1 :])
+    a = {k: alpha(th, U, k, d) for k in range(s - d + 1, s + 1)}
+    newP = (
+        [b[k] for k in range(s - d + 1)]
+        + [(1 - a[k]) * b[k - 1] + a[k] * b[k] for k in range(s - d + 1, s + 1)]
+        + [b[k - 1] for k in range(s + 1, len(b) + 1)]
+    )
+    return newP, newU
+
+
+def _lemma_5_2_checks(U, newU, d, th):
+    """Bensid lemme 5.2 on every span of the new knots (s: the span of the inserted knot): each
+    old basis function is the combination of the new ones; one check per function and span."""
+    s = max(k for k in range(len(U) - 1) if U[k] <= th and U[k] < U[k + 1])
+    old = [_pieces(k, d, U) for k in range(len(U) - d - 1)]
+    new = [_pieces(k, d, newU) for k in range(len(newU) - d - 1)]
+    all_spans = [(newU[k], newU[k + 1]) for k in range(len(newU) - 1) if newU[k] < newU[k + 1]]
+    checks = []
+    for k in range(len(old)):
+        for span in all_spans:
+            if k <= s - d - 1:
+                comb = new[k].get(span, ZERO)
+            elif k <= s:
+                comb = ZERO
+                if newU[k + d + 1] != newU[k]:
+                    comb += (th - newU[k]) / (newU[k + d + 1] - newU[k]) * new[k].get(span, ZERO)
+                if newU[k + d + 2] != newU[k + 1]:
+                    comb += (
+                        (newU[k + d + 2] - th)
+                        / (newU[k + d + 2] - newU[k + 1])
+                        * new[k + 1].get(span, ZERO)
+                    )
+            else:
+                comb = new[k + 1].get(span, ZERO)
+            checks.append(eq(sympy.expand(_piece_at(old[k], span) - comb)))
+    return checks
+
+
 def boehm_knot_insertion(alpha=None, inserted=DEFAULT_INSERTIONS):
     r"""Derivation that Boehm's knot insertion leaves a B-spline curve unchanged (Bensid théorème
     5.1).
@@ -453,22 +503,7 @@ def boehm_knot_insertion(alpha=None, inserted=DEFAULT_INSERTIONS):
                 "An inserted knot must lie in the domain "
                 f"[t_{d}, t_{len(U) - 1 - d}] = [{U[d]}, {U[len(U) - 1 - d]}]; got {th}."
             )
-        if alpha is None:
-            newP, newU = bsp.insert_knot(b, list(U), d, th)
-            newP, newU = list(newP), tuple(newU)
-        else:
-            s = (
-                max(k for k in range(len(U) - 1) if U[k] <= th and U[k] < U[k + 1])
-                if th < U[-1]
-                else len(U) - d - 2
-            )
-            newU = tuple(U[: s + 1]) + (th,) + tuple(U[s + 1 :])
-            a = {k: alpha(th, U, k, d) for k in range(s - d + 1, s + 1)}
-            newP = (
-                [b[k] for k in range(s - d + 1)]
-                + [(1 - a[k]) * b[k - 1] + a[k] * b[k] for k in range(s - d + 1, s + 1)]
-                + [b[k - 1] for k in range(s + 1, len(b) + 1)]
-            )
+        newP, newU = _inserted(b, U, d, th, alpha)
         spans = [
             (newU[k], newU[k + 1]) for k in range(d, len(newU) - d - 1) if newU[k] < newU[k + 1]
         ]
@@ -476,30 +511,7 @@ def boehm_knot_insertion(alpha=None, inserted=DEFAULT_INSERTIONS):
             conditions.append(
                 eq(_curve_on_span(newP, newU, d, span) - _curve_on_span(b, U, d, span))
             )
-        # lemme 5.2 on every span of the new knots, with s the span of the inserted knot
-        s = max(k for k in range(len(U) - 1) if U[k] <= th and U[k] < U[k + 1])
-        old = [_pieces(k, d, U) for k in range(len(U) - d - 1)]
-        new = [_pieces(k, d, newU) for k in range(len(newU) - d - 1)]
-        all_spans = [(newU[k], newU[k + 1]) for k in range(len(newU) - 1) if newU[k] < newU[k + 1]]
-        for k in range(len(old)):
-            for span in all_spans:
-                if k <= s - d - 1:
-                    comb = new[k].get(span, ZERO)
-                elif k <= s:
-                    comb = ZERO
-                    if newU[k + d + 1] != newU[k]:
-                        comb += (
-                            (th - newU[k]) / (newU[k + d + 1] - newU[k]) * new[k].get(span, ZERO)
-                        )
-                    if newU[k + d + 2] != newU[k + 1]:
-                        comb += (
-                            (newU[k + d + 2] - th)
-                            / (newU[k + d + 2] - newU[k + 1])
-                            * new[k + 1].get(span, ZERO)
-                        )
-                else:
-                    comb = new[k + 1].get(span, ZERO)
-                conditions.append(eq(sympy.expand(_piece_at(old[k], span) - comb)))
+        conditions.extend(_lemma_5_2_checks(U, newU, d, th))
         shown.append((th, newU, newP))
     th, newU, newP = shown[0]
     numeric = bsp.insert_knot([[0, 0], [6, 12], [12, 12], [16, 4]], list(U), d, 2)[0]
@@ -636,6 +648,65 @@ def de_boor_cox_de_boor(alpha=None):
     )
 
 
+def _circle_cases(data):
+    """(kind, points, weights, knots) of the circles to check: both of course_lib.nurbs.circle,
+    or the given data."""
+    if data is None:
+        cases = []
+        for kind in ("seven", "nine"):
+            P, w, U, _ = nb.circle(kind=kind)
+            cases.append((kind, [list(p) for p in P], list(w), tuple(U)))
+        return cases
+    if not isinstance(data, (tuple, list)) or len(data) != 3:
+        raise TypeError(f"data must be a tuple (points, weights, knots); got {data!r}.")
+    P, w, U = data
+    return [
+        (
+            "given",
+            [list(map(sympy.sympify, p)) for p in P],
+            [sympy.sympify(v) for v in w],
+            tuple(sympy.sympify(v) for v in U),
+        )
+    ]
+
+
+def _circle_checks(kind, P, w, U, d, rows):
+    """The checks of one circle: :math:`X^2 + Y^2 - W^2 = 0` on every span (a row of ``rows``
+    each) and, for the seven-point circle, course_lib.nurbs.de_boor at t = 1/8."""
+    checks = []
+    funcs = [_pieces(k, d, U) for k in range(len(P))]
+    spans = [(U[k], U[k + 1]) for k in range(d, len(U) - d - 1) if U[k] < U[k + 1]]
+    for span in spans:
+        X = sum((w[k] * P[k][0] * funcs[k].get(span, ZERO) for k in range(len(P))), ZERO)
+        Y = sum((w[k] * P[k][1] * funcs[k].get(span, ZERO) for k in range(len(P))), ZERO)
+        W = sum((w[k] * funcs[k].get(span, ZERO) for k in range(len(P))), ZERO)
+        identity = sympy.expand(X**2 + Y**2 - W**2)
+        checks.append(eq(identity))
+        rows.append(
+            (
+                sympy.Symbol(kind),
+                sympy.Interval.Ropen(*span),
+                sympy.factor(sympy.cancel(X / W)),
+                sympy.factor(sympy.cancel(Y / W)),
+                identity,
+            )
+        )
+    if kind == "seven":
+        probe, first = Rational(1, 8), (0, Rational(1, 4))
+        X = sum((w[k] * P[k][0] * funcs[k].get(first, ZERO) for k in range(len(P))), ZERO)
+        Y = sum((w[k] * P[k][1] * funcs[k].get(first, ZERO) for k in range(len(P))), ZERO)
+        W = sum((w[k] * funcs[k].get(first, ZERO) for k in range(len(P))), ZERO)
+        lib = nb.de_boor(P, w, list(U), d, probe)
+        checks.append(
+            eq(
+                sympy.Matrix(list(lib))
+                - sympy.Matrix([(X / W).subs(t, probe), (Y / W).subs(t, probe)]),
+                sympy.zeros(2, 1),
+            )
+        )
+    return checks
+
+
 def nurbs_circle(data=None):
     r"""Derivation that the corrected 7-point NURBS circle (and the 9-point one) satisfies
     :math:`x^2 + y^2 = 1` exactly on every span.
@@ -675,80 +746,17 @@ def nurbs_circle(data=None):
     False
     """
     d = 2
-    cases = []
-    if data is None:
-        for kind in ("seven", "nine"):
-            P, w, U, _ = nb.circle(kind=kind)
-            cases.append((kind, [list(p) for p in P], list(w), tuple(U)))
-    else:
-        if not isinstance(data, (tuple, list)) or len(data) != 3:
-            raise TypeError(f"data must be a tuple (points, weights, knots); got {data!r}.")
-        P, w, U = data
-        cases.append(
-            (
-                "given",
-                [list(map(sympy.sympify, p)) for p in P],
-                [sympy.sympify(v) for v in w],
-                tuple(sympy.sympify(v) for v in U),
-            )
-        )
     conditions = []
     rows = []
-    for kind, P, w, U in cases:
+    for kind, P, w, U in _circle_cases(data):
         if len(U) != len(P) + d + 1:
             raise ValueError(
                 f"Expected {len(P) + d + 1} knots for {len(P)} "
                 f"control points of degree 2; got {len(U)}."
             )
-        funcs = [_pieces(k, d, U) for k in range(len(P))]
-        spans = [(U[k], U[k + 1]) for k in range(d, len(U) - d - 1) if U[k] < U[k + 1]]
-        for span in spans:
-            X = sum((w[k] * P[k][0] * funcs[k].get(span, ZERO) for k in range(len(P))), ZERO)
-            Y = sum((w[k] * P[k][1] * funcs[k].get(span, ZERO) for k in range(len(P))), ZERO)
-            W = sum((w[k] * funcs[k].get(span, ZERO) for k in range(len(P))), ZERO)
-            identity = sympy.expand(X**2 + Y**2 - W**2)
-            conditions.append(eq(identity))
-            rows.append(
-                (
-                    sympy.Symbol(kind),
-                    sympy.Interval.Ropen(*span),
-                    sympy.factor(sympy.cancel(X / W)),
-                    sympy.factor(sympy.cancel(Y / W)),
-                    identity,
-                )
-            )
-        if kind == "seven":
-            probe = Rational(1, 8)
-            X = sum(
-                (w[k] * P[k][0] * funcs[k].get((0, Rational(1, 4)), ZERO) for k in range(len(P))),
-                ZERO,
-            )
-            Y = sum(
-                (w[k] * P[k][1] * funcs[k].get((0, Rational(1, 4)), ZERO) for k in range(len(P))),
-                ZERO,
-            )
-            W = sum((w[k] * funcs[k].get((0, Rational(1, 4)), ZERO) for k in range(len(P))), ZERO)
-            lib = nb.de_boor(P, w, list(U), d, probe)
-            conditions.append(
-                eq(
-                    sympy.Matrix(list(lib))
-                    - sympy.Matrix([(X / W).subs(t, probe), (Y / W).subs(t, probe)]),
-                    sympy.zeros(2, 1),
-                )
-            )
-    printed_knots = (
-        0,
-        0,
-        0,
-        Rational(1, 4),
-        Rational(1, 4),
-        Rational(1, 2),
-        Rational(1, 2),
-        Rational(3, 4),
-        1,
-        1,
-        1,
-    )
+        conditions.extend(_circle_checks(kind, P, w, U, d, rows))
+    q, h, tq = Rational(1, 4), Rational(1, 2), Rational(3, 4)
+    printed_knots = (0, 0, 0, q, q, h, h, tq, 1, 1, 1)
     printed_first = (1, 1)
     conditions.append(sympy.Ne(len(printed_knots), 7 + d + 1))
     conditions.append(sympy.Ne(printed_first[0] ** 2 + printed_first[1] ** 2, 1))

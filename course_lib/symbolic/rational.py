@@ -336,6 +336,56 @@ _LEIBNIZ_DATA = ((1, 2, Rational(1, 3), Rational(3, 2), 5), (0, 3, -1, 2, Ration
 _LEIBNIZ_PARAMETERS = (0, Rational(1, 5), Rational(1, 3), Rational(1, 2), Rational(3, 4), 1)
 
 
+def _quotient_numerators(R, T, pw, ww, d, orders):
+    """p, w and N_0..N_orders of the degree-d curve in the sparse ring R (pw, ww: coefficients of p
+    and w), :math:`N_{k+1} = N_k' w - (k+1) N_k w'`."""
+    B = [T**k * (1 - T) ** (d - k) * math.comb(d, k) for k in range(d + 1)]
+    P = sum((B[k] * pw[k] for k in range(d + 1)), R.zero)
+    W = sum((B[k] * ww[k] for k in range(d + 1)), R.zero)
+    Nq = [P]
+    for k in range(orders):
+        Nq.append(Nq[k].diff(T) * W - Nq[k] * W.diff(T) * (k + 1))
+    return P, W, Nq
+
+
+def _derivative(f, T, r):
+    for _ in range(r):
+        f = f.diff(T)
+    return f
+
+
+def _leibniz_residuals(d, orders, binomials):
+    """The residuals of the Leibniz formula for degree d, symbolic and at the exact data against
+    course_lib.rational.rational_derivatives; also p, w, the N_k and the data shown."""
+    from sympy.polys.rings import ring
+
+    w = list(sympy.symbols(f"w0:{d + 1}", positive=True))
+    x = point_symbols("x", d + 1)
+    R, T, *g = ring([t] + w + x, sympy.QQ)
+    wg, xg = g[: d + 1], g[d + 1 :]
+    P, W, N = _quotient_numerators(R, T, [wg[k] * xg[k] for k in range(d + 1)], wg, d, orders)
+    dW = [_derivative(W, T, r) for r in range(orders + 1)]
+    res = []
+    for r in range(1, orders + 1):
+        # W^(r+1) times the formula: p^(r) W^r - sum_j binom(r, j) W^(j) N_(r-j) W^(j-1)
+        formula = _derivative(P, T, r) * W**r - sum(
+            (dW[j] * N[r - j] * W ** (j - 1) * binomials(r, j) for j in range(1, r + 1)),
+            R.zero,
+        )
+        res.append((formula - N[r]).as_expr())
+    wv, xv = [list(v[: d + 1]) for v in _LEIBNIZ_DATA]
+    R1, T1 = ring([t], sympy.QQ)
+    _, W1, N1 = _quotient_numerators(
+        R1, T1, [R1(wv[k] * xv[k]) for k in range(d + 1)], [R1(v) for v in wv], d, orders
+    )
+    for tv in _LEIBNIZ_PARAMETERS:
+        lib = rat.rational_derivatives(xv, wv, tv, orders)
+        Wt = W1(tv)
+        for r in range(1, orders + 1):
+            res.append(lib[r] - sympy.Rational(N1[r](tv)) / sympy.Rational(Wt) ** (r + 1))
+    return res, P, W, N, dict(zip(w + x, wv + xv))
+
+
 def rational_derivatives_leibniz(binomials=None, degrees=range(1, 5), orders=3):
     r"""Derivation of Bensid théorème 3.2 (Leibniz rule) for the derivatives of a rational curve:
 
@@ -387,54 +437,13 @@ def rational_derivatives_leibniz(binomials=None, degrees=range(1, 5), orders=3):
         )
     orders = as_degrees([orders], "orders")[0]
     binomials = as_function(binomials, "binomials") or (lambda r, j: math.comb(r, j))
-    from sympy.polys.rings import ring
-
     conditions = []
     shown = None
-
-    def quotient_numerators(R, T, pw, ww):
-        """p, w and N_0..N_orders in the sparse ring R (pw, ww: coefficients of p and w)."""
-        B = [T**k * (1 - T) ** (d - k) * math.comb(d, k) for k in range(d + 1)]
-        P = sum((B[k] * pw[k] for k in range(d + 1)), R.zero)
-        W = sum((B[k] * ww[k] for k in range(d + 1)), R.zero)
-        Nq = [P]
-        for k in range(orders):
-            Nq.append(Nq[k].diff(T) * W - Nq[k] * W.diff(T) * (k + 1))
-        return P, W, Nq
-
-    def derivative(f, T, r):
-        for _ in range(r):
-            f = f.diff(T)
-        return f
-
     for d in degrees:
-        w = list(sympy.symbols(f"w0:{d + 1}", positive=True))
-        x = point_symbols("x", d + 1)
-        R, T, *g = ring([t] + w + x, sympy.QQ)
-        wg, xg = g[: d + 1], g[d + 1 :]
-        P, W, N = quotient_numerators(R, T, [wg[k] * xg[k] for k in range(d + 1)], wg)
-        dW = [derivative(W, T, r) for r in range(orders + 1)]
-        res = []
-        for r in range(1, orders + 1):
-            # W^(r+1) times the formula: p^(r) W^r - sum_j binom(r, j) W^(j) N_(r-j) W^(j-1)
-            formula = derivative(P, T, r) * W**r - sum(
-                (dW[j] * N[r - j] * W ** (j - 1) * binomials(r, j) for j in range(1, r + 1)),
-                R.zero,
-            )
-            res.append((formula - N[r]).as_expr())
-        wv, xv = [list(v[: d + 1]) for v in _LEIBNIZ_DATA]
-        R1, T1 = ring([t], sympy.QQ)
-        _, W1, N1 = quotient_numerators(
-            R1, T1, [R1(wv[k] * xv[k]) for k in range(d + 1)], [R1(v) for v in wv]
-        )
-        for tv in _LEIBNIZ_PARAMETERS:
-            lib = rat.rational_derivatives(xv, wv, tv, orders)
-            Wt = W1(tv)
-            for r in range(1, orders + 1):
-                res.append(lib[r] - sympy.Rational(N1[r](tv)) / sympy.Rational(Wt) ** (r + 1))
+        res, P, W, N, values = _leibniz_residuals(d, orders, binomials)
         conditions.append(zero_vector(res))
         if shown is None or d == min(max(degrees), 2):
-            shown = (d, P.as_expr(), W.as_expr(), N[1].as_expr(), dict(zip(w + x, wv + xv)))
+            shown = (d, P.as_expr(), W.as_expr(), N[1].as_expr(), values)
     d, p, W, N1, values = shown
     tv = _LEIBNIZ_PARAMETERS[1]
     lib = rat.rational_derivatives(
