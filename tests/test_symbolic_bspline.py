@@ -14,7 +14,7 @@ from course_lib import symbolic as S
 
 def test_spot_bspline_basis_example():
     U = [1, 2, 4, 5, 7, 9, 11]
-    printed = S._text_example_4_1()
+    printed = S.bspline.example_4_1_as_printed()
     for (i, d), pieces in printed.items():
         for (a, b), expr in pieces:
             x = in_span(a, b)
