@@ -91,6 +91,8 @@ def test_play_is_timed_by_the_kernel(kind):
 
 
 def test_frames_are_pushed_at_most_every_min_frame_while_animating(monkeypatch):
+    # a long MIN_FRAME_S: "within MIN_FRAME_S" must hold on a loaded machine too
+    monkeypatch.setattr(W, "MIN_FRAME_S", 60.0)
     e = W.casteljau_explorer()
     drawn, idle = [], []
     monkeypatch.setattr(e.canvas, "draw", lambda: drawn.append(e.canvas._force_full))
@@ -111,7 +113,9 @@ def test_frames_are_pushed_at_most_every_min_frame_while_animating(monkeypatch):
     assert len(drawn) == 2 and e._pending_frame is None
 
 
-def test_readout_and_controls_catch_up_at_the_end_of_an_animation():
+def test_readout_and_controls_catch_up_at_the_end_of_an_animation(monkeypatch):
+    # a long READOUT_S: "within READOUT_S" must hold on a loaded machine too
+    monkeypatch.setattr(W, "READOUT_S", 60.0)
     e = W.casteljau_explorer()
     play = e.controls["play"]
     play.playing = True
