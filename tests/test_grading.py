@@ -26,7 +26,9 @@ sys.path.insert(0, str(S.ROOT / "tools"))
 import grade  # noqa: E402
 import make_student_notebooks as msn  # noqa: E402
 
-TEST_TIMEOUT = 10          # seconds per student cell in these tests (the default is 30)
+TEST_TIMEOUT = 20          # seconds per student, test or guard cell (the default is 30): the cases that
+                           # loop forever wait that long, the others take well under a second even on a
+                           # loaded machine
 FULL_CHAPTERS = 2          # chapters that get every case; the others get the core cases
 
 

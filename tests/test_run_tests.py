@@ -46,6 +46,7 @@ def test_the_real_chapters_and_a_chapter_option():
     assert tiers["unit"][0][-2:] == ["-k", first]
 
 
+@pytest.mark.slow
 def test_every_tier_runs_and_the_summary_counts(tmp_path):
     quick = dict((t, a) for t, a, _e in R.commands(["unit"], quick=True))
     assert "not slow" in " ".join(quick["unit"]) and "-n" in quick["unit"]

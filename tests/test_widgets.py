@@ -39,12 +39,15 @@ def test_explorer_builds_and_displays(kind):
     e.fig.canvas.draw()  # renders headless
 
 
+@pytest.mark.slow
 def test_demo_notebook_executes_headless():
     """ipympl without a front end (nbclient, as nbval runs it): every cell runs cleanly."""
     nbformat = pytest.importorskip("nbformat")
     nbclient = pytest.importorskip("nbclient")
+    from kernels import local_kernel_manager
+
     nb = nbformat.read(ROOT / "tests" / "data" / "explorers_demo.ipynb", as_version=4)
-    nbclient.NotebookClient(nb, timeout=600, kernel_name="python3").execute()
+    nbclient.NotebookClient(nb, km=local_kernel_manager(), timeout=600).execute()
     outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs]
     assert not [o for o in outputs if o.output_type == "error" or o.get("name") == "stderr"]
     views = [o for o in outputs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
