@@ -431,8 +431,7 @@ class Explorer:
 
     def _redraw(self):
         """Show the new state: while an animation or a drag runs, draw at once (at most one frame
-        per
-        ``MIN_FRAME_S``, the last state always drawn); otherwise let the browser ask for the
+        per ``MIN_FRAME_S``, the last state always drawn); otherwise let the browser ask for the
         frame."""
         if not self._animating:
             self.canvas.draw_idle()
@@ -457,16 +456,14 @@ class Explorer:
 
     def _push_frame(self):
         """Draw and send the frame now, as a full image: frames sent without waiting for the
-        browser
-        to ask may be skipped by it (it shows the newest image), so none may depend on the previous
-        one, as ipympl's "diff" images do."""
+        browser to ask may be skipped by it (it shows the newest image), so none may depend on the
+        previous one, as ipympl's "diff" images do."""
         self.canvas._force_full = True
         self.canvas.draw()
 
     def _show_readout(self, html):
         """Set the readout; while an animation or a drag runs, at most every ``READOUT_S`` (the
-        text
-        is the part of a frame that costs the browser most), the last one shown at the end."""
+        text is the part of a frame that costs the browser most), the last one shown at the end."""
         self._readout_pending = html
         self._flush_readout(force=not self._animating)
 

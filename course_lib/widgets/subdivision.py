@@ -185,8 +185,7 @@ def subdivision_explorer(points=None, tau=0.5, depth=0):
     -------
     SubdivisionExplorer
         State entries ``points``, ``tau``, ``depth``, ``snap``; ``state()`` adds ``left``,
-        ``right``
-        and ``polygons``.
+        ``right`` and ``polygons``.
 
     Raises
     ------
