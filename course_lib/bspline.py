@@ -29,7 +29,21 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy
 
-from ._validate import as_count, as_degree, as_params, as_points, as_scalar, is_exact_array, to_float
+from ._validate import (
+    _WHY_POINTS,
+    MAX_POINTS,
+    as_count,
+    as_degree,
+    as_knots,
+    as_number,
+    as_order,
+    as_params,
+    as_points,
+    as_scalar,
+    guard_module,
+    is_exact_array,
+    to_float,
+)
 from .display import fmt_number
 
 __all__ = [
@@ -81,49 +95,8 @@ def _zero(exact):
 
 
 def _check_knots(knots, degree=None, n_points=None, *, need_domain=True):
-    """Validate a knot vector; ``need_domain`` asks for a non-empty domain [t_d, t_{m-d}]."""
-    if isinstance(knots, (str, bytes)) or knots is None or np.isscalar(knots) or isinstance(knots, sympy.Basic):
-        raise TypeError(f"Knots must be a sequence of numbers; got {knots!r} ({type(knots).__name__}).")
-    U = as_points(knots, "knots", min_points=0, max_ndim=1)
-    if U.ndim != 1:
-        raise ValueError(f"Knots must be a flat sequence of numbers; got an array of shape {U.shape}.")
-    if len(U) < 2:
-        raise ValueError(f"Knots must contain at least 2 values; got {len(U)}.")
-    if U.dtype == object:
-        for i, v in enumerate(U):
-            if not v.is_number:
-                raise TypeError(f"Knots must be numbers (their order is needed); knot {i} is the symbolic value {v}.")
-    for i in range(1, len(U)):
-        if U[i] < U[i - 1]:
-            raise ValueError(
-                f"Knots must be non-decreasing; knot {i} (={_num(U[i])}) is smaller than knot {i - 1} (={_num(U[i - 1])})."
-            )
-    if degree is None:
-        if n_points is not None:
-            raise TypeError("validate_knots needs the degree when n_points is given.")
-        return U
-    d = as_degree(degree)
-    m = len(U) - 1
-    if n_points is not None:
-        n_points = as_count(n_points, "n_points", minimum=1)
-        if m + 1 != n_points + d + 1:
-            raise ValueError(
-                f"Expected {n_points + d + 1} knots for {n_points} control points of degree {d} "
-                f"(m = n + d + 1), got {m + 1}."
-            )
-    if need_domain:
-        if m < 2 * d + 1:
-            raise ValueError(
-                f"A B-spline of degree {d} needs at least 2*degree + 2 = {2 * d + 2} knots (at least degree + 1 = "
-                f"{d + 1} control points) so that its domain [t_d, t_(m-d)] is non-empty; got {m + 1} knots."
-            )
-        if not U[d] < U[m - d]:
-            raise ValueError(
-                f"Knots must give a non-empty domain t_d < t_(m-d); here t_{d} = t_{m - d} = {_num(U[d])}."
-            )
-    elif m < d + 1:
-        raise ValueError(f"A basis function of degree {d} needs at least degree + 2 = {d + 2} knots; got {m + 1}.")
-    return U
+    """The shared knot-vector rules (:func:`course_lib._validate.as_knots`)."""
+    return as_knots(knots, "knots", degree, n_points, need_domain=need_domain)
 
 
 def _to_float_knots(U):
@@ -566,15 +539,19 @@ def clamped_knots(n_points, degree, interior=(), start=0, end=1):
     array([0, 0, 0, 1, 1, 1], dtype=object)
     """
     d = as_degree(degree)
-    n_points = as_count(n_points, "n_points", minimum=1)
+    n_points = as_count(n_points, "n_points", minimum=1, maximum=MAX_POINTS, why=_WHY_POINTS)
     if n_points < d + 1:
         raise ValueError(f"A B-spline of degree {d} needs at least degree + 1 = {d + 1} control points; got n_points={n_points}.")
-    a = as_scalar(start, "start")
-    b = as_scalar(end, "end")
+    a = as_number(start, "start")
+    b = as_number(end, "end")
     if not a < b:
         raise ValueError(f"start must be smaller than end; got start={_num(a)}, end={_num(b)}.")
     k = n_points - d - 1
-    if interior is None or len(interior) == 0:
+    if interior is None:
+        interior = ()
+    if isinstance(interior, (str, bytes)) or not hasattr(interior, "__len__") or isinstance(interior, sympy.Basic):
+        raise TypeError(f"interior must be a sequence of interior knots; got {interior!r} ({type(interior).__name__}).")
+    if len(interior) == 0:
         if _is_exact_scalar(a) and _is_exact_scalar(b):
             inner = [a + (b - a) * sympy.Rational(i, k + 1) for i in range(1, k + 1)]
         else:
@@ -622,11 +599,11 @@ def uniform_knots(n_points, degree, start=0, step=1):
     array([0, 1, 2, 3, 4, 5, 6], dtype=object)
     """
     d = as_degree(degree)
-    n_points = as_count(n_points, "n_points", minimum=1)
+    n_points = as_count(n_points, "n_points", minimum=1, maximum=MAX_POINTS, why=_WHY_POINTS)
     if n_points < d + 1:
         raise ValueError(f"A B-spline of degree {d} needs at least degree + 1 = {d + 1} control points; got n_points={n_points}.")
-    a = as_scalar(start, "start")
-    h = as_scalar(step, "step")
+    a = as_number(start, "start")
+    h = as_number(step, "step")
     if not h > 0:
         raise ValueError(f"step must be positive; got {_num(h)}.")
     if not (_is_exact_scalar(a) and _is_exact_scalar(h)):
@@ -639,18 +616,23 @@ def uniform_knots(n_points, degree, start=0, step=1):
 # ----------------------------------------------------------------------------------------------
 
 
-def _setup_basis(i, degree, knots, t=None):
+_MISSING = object()  # "no parameter": the symbolic basis functions take none
+
+
+def _setup_basis(i, degree, knots, t=_MISSING):
     d = as_degree(degree)
     U = _check_knots(knots, d, need_domain=False)
     m = len(U) - 1
-    if i is not None:
+    if i is not _MISSING:
         i = as_count(i, "i", minimum=0)
         if i > m - d - 1:
             raise ValueError(
                 f"i must be the index of a basis function, 0 <= i <= m - d - 1 = {m - d - 1}; got {i}."
             )
     exact = is_exact_array(U)
-    if t is not None:
+    if t is _MISSING:
+        t = None
+    else:
         t = _check_number(t)
         exact = exact and _is_exact_scalar(t)
         if not exact:
@@ -740,7 +722,7 @@ def basis_all(degree, knots, t):
     >>> basis_all(2, [1, 2, 4, 5, 7, 9, 11], 6)
     array([0, 1/6, 17/24, 1/8], dtype=object)
     """
-    d, U, _, t, exact = _setup_basis(None, degree, knots, t)
+    d, U, _, t, exact = _setup_basis(_MISSING, degree, knots, t)
     m = len(U) - 1
     j = _degree0_index(U, d, t)
     levels = _local_levels(U, d, t, j, exact)
@@ -887,7 +869,7 @@ def basis_derivative(i, degree, knots, t, order=1):
     (-7/12, 0)
     """
     d, U, i, t, exact = _setup_basis(i, degree, knots, t)
-    q = as_count(order, "order", minimum=0)
+    q = as_order(order, "order")
     zero = _zero(exact)
     if q > d:
         return zero
@@ -1171,7 +1153,7 @@ def derivative_points(points, knots, degree, r=1):
            [1, -1]], dtype=object), array([2, 4, 5, 7, 9], dtype=object), 1)
     """
     P, U, d, exact, _ = _setup_curve(points, knots, degree)
-    r = as_count(r, "r", minimum=0)
+    r = as_order(r, "r")
     return _derivative_points(P, U, d, r, exact)
 
 
@@ -1210,7 +1192,7 @@ def derivative(points, knots, degree, t, r=1):
     array([-1/2, -7/6], dtype=object)
     """
     P, U, d, exact, (t,) = _setup_curve(points, knots, degree, (t, "t"))
-    r = as_count(r, "r", minimum=0)
+    r = as_order(r, "r")
     _span(U, d, t)
     Q, V, e = _derivative_points(P, U, d, r, exact)
     s = _span(V, e, t)
@@ -1251,7 +1233,7 @@ def evaluate_derivative(points, knots, degree, ts, r=1):
     d = as_degree(degree)
     P = as_points(points, "points")
     U = _check_knots(knots, d, len(P))
-    r = as_count(r, "r", minimum=0)
+    r = as_order(r, "r")
     ts = as_params(ts, "ts")
     _check_params_in_domain(U, d, ts)
     Q, V, e = _derivative_points(to_float(P), to_float(U), d, r, False)
@@ -1455,3 +1437,6 @@ def bezier_pieces(points, knots, degree):
         if U[r] < U[r + 1]:
             pieces.append(((U[r], U[r + 1]), P[r - d : r + 1].copy()))
     return pieces
+
+
+guard_module(globals(), __all__, allow_inf=("continuity_at",))
