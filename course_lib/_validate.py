@@ -25,6 +25,7 @@ import sympy
 
 __all__ = [
     "MAX_DEGREE",
+    "MAX_FLOAT_DEGREE",
     "MAX_POINTS",
     "MAX_SAMPLES",
     "MAX_ORDER",
@@ -35,6 +36,7 @@ __all__ = [
     "Q",
     "is_exact_array",
     "as_points",
+    "as_bezier_points",
     "as_scalar",
     "as_params",
     "as_weights",
@@ -61,7 +63,9 @@ __all__ = [
 
 #: Largest polynomial degree (also: the most control points of one Bezier curve is MAX_DEGREE + 1).
 MAX_DEGREE = 64
-_WHY_DEGREE = "exact arithmetic beyond that takes minutes and float Bernstein values lose all accuracy"
+_WHY_DEGREE = "exact arithmetic beyond that takes minutes"
+#: Largest degree of a Bezier curve given by float control points (the float evaluators are stable there).
+MAX_FLOAT_DEGREE = 1_000
 #: Most control points (or knots beyond the degree) of a B-spline, or points passed to a point-set helper.
 MAX_POINTS = 10_000
 _WHY_POINTS = "larger sets make the exact path take minutes"
@@ -226,7 +230,7 @@ def as_points(points, name: str = "points", *, min_points: int = 1, max_ndim: in
     except TypeError:
         count = None
     if count is not None and count > max_points:
-        why = _WHY_DEGREE if max_points == MAX_DEGREE + 1 else _WHY_POINTS
+        why = (f"the degree is bounded by {MAX_FLOAT_DEGREE}" if max_points == MAX_FLOAT_DEGREE + 1 else _WHY_POINTS)
         raise ValueError(f"{name} must contain at most {max_points} points ({why}); got {count}.")
     if (isinstance(points, np.ndarray) and points.dtype.kind == "f"
             and (points.ndim == 1 or (points.ndim == 2 and max_ndim >= 2 and points.shape[1] > 0))
@@ -240,7 +244,7 @@ def as_points(points, name: str = "points", *, min_points: int = 1, max_ndim: in
         except TypeError:
             raise TypeError(f"{name} must be a sequence of points (one row per point); got {_describe(points)}.") from None
     if len(rows) > max_points:
-        why = _WHY_DEGREE if max_points == MAX_DEGREE + 1 else _WHY_POINTS
+        why = (f"the degree is bounded by {MAX_FLOAT_DEGREE}" if max_points == MAX_FLOAT_DEGREE + 1 else _WHY_POINTS)
         raise ValueError(f"{name} must contain at most {max_points} points ({why}); got {len(rows)}.")
     if len(rows) < min_points:
         if len(rows) == 0:
@@ -653,7 +657,7 @@ def _non_finite(value, depth=0):
     return False
 
 
-def public(func, *, allow_inf: bool = False):
+def public(func, *, allow_inf: bool = False, check_result: bool = True):
     """Guard a public function: float overflow, a non-finite result, a division by zero or a symbol
     reaching a comparison each become a ValueError / TypeError naming the argument responsible.
 
@@ -685,19 +689,22 @@ def public(func, *, allow_inf: bool = False):
             raise
         finally:
             _guard_depth[0] -= 1
-        if _non_finite(result) and not (allow_inf and result == math.inf):
+        if check_result and _non_finite(result) and not (allow_inf and result == math.inf):
             raise _overflow_error(func, args, kwargs, "gave a non-finite value (NaN or infinity)")
         return result
 
     return guarded
 
 
-def guard_module(namespace: dict, names, *, allow_inf=()) -> None:
-    """Wrap the public functions ``names`` of a module namespace with :func:`public` (classes stay)."""
+def guard_module(namespace: dict, names, *, allow_inf=(), allow_nonfinite=()) -> None:
+    """Wrap the public functions ``names`` of a module namespace with :func:`public` (classes stay).
+
+    ``allow_inf`` / ``allow_nonfinite`` name functions whose documented result may be infinite / NaN.
+    """
     for n in names:
         obj = namespace[n]
         if inspect.isfunction(obj):
-            namespace[n] = public(obj, allow_inf=n in allow_inf)
+            namespace[n] = public(obj, allow_inf=n in allow_inf, check_result=n not in allow_nonfinite)
 
 
 def unify(*items):
@@ -710,3 +717,19 @@ def unify(*items):
         return items if len(items) > 1 else items[0]
     out = tuple(to_float(x) for x in items)
     return out if len(out) > 1 else out[0]
+
+
+def as_bezier_points(points, name: str = "points", **options):
+    """:func:`as_points` for the control points of one Bezier curve (a degree-n curve has n + 1 points).
+
+    Exact points: at most ``MAX_DEGREE + 1``; float points: at most ``MAX_FLOAT_DEGREE + 1`` (the float
+    evaluators stay fast and stable at high degree, exact arithmetic does not).
+    """
+    options.setdefault("max_points", MAX_FLOAT_DEGREE + 1)
+    P = as_points(points, name, **options)
+    if P.dtype == object and len(P) > MAX_DEGREE + 1 and options["max_points"] > MAX_DEGREE + 1:
+        raise ValueError(
+            f"{name} must contain at most {MAX_DEGREE + 1} exact points (degree <= {MAX_DEGREE}: {_WHY_DEGREE}; "
+            f"float points allow degree <= {MAX_FLOAT_DEGREE}); got {len(P)}."
+        )
+    return P

@@ -18,7 +18,20 @@ from fractions import Fraction
 import numpy as np
 import sympy
 
-from ._validate import as_count, as_degree, as_params, as_points, as_scalar, to_float, unify
+from ._validate import (
+    MAX_STEPS,
+    as_bezier_points,
+    as_count,
+    as_degree,
+    as_number,
+    as_order,
+    as_params,
+    as_points,
+    as_scalar,
+    guard_module,
+    to_float,
+    unify,
+)
 
 __all__ = [
     "bernstein",
@@ -263,7 +276,7 @@ def bernstein_derivative(i, n, t, order=1):
     """
     n = as_degree(n, "n")
     i = _as_index(i, "i")
-    order = as_count(order, "order")
+    order = as_order(order, "order")
     kind, t = _param(t)
     if order > n or not 0 <= i <= n:
         if kind == "array":
@@ -397,7 +410,7 @@ def power_coefficients(points):
            [0, -9],
            [0, 1]], dtype=object)
     """
-    P = as_points(points)
+    P = as_bezier_points(points)
     n = P.shape[0] - 1
     M = bernstein_to_power_matrix(n)
     if P.dtype != object:
@@ -433,7 +446,7 @@ def power_to_bernstein(coefficients):
     >>> power_to_bernstein([0, 1])             # t = 0 B_0^1 + 1 B_1^1
     array([0, 1], dtype=object)
     """
-    A = as_points(coefficients, "coefficients")
+    A = as_bezier_points(coefficients, "coefficients")
     n = A.shape[0] - 1
     rows = []
     for i in range(n + 1):
@@ -528,7 +541,7 @@ def casteljau_matrix(n, t):
 
 def _columns(points, t):
     """Validated points as the matrix P with one column per point, and the parameter, unified."""
-    P = as_points(points)
+    P = as_bezier_points(points)
     t = as_scalar(t)
     P, t = unify(P, t)
     single = P.ndim == 1
@@ -664,10 +677,15 @@ def castel(points, step=Fraction(1, 20)):
     >>> castel([[1, 0], [0, 2], [3, 3], [2, 0]]).shape
     (21, 2)
     """
-    P = as_points(points)
-    step = as_scalar(step, "step")
+    P = as_bezier_points(points)
+    step = as_number(step, "step")
     if not step > 0 or not step <= 1:
         raise ValueError(f"step must be a number in (0, 1]; got {step}.")
+    if step * MAX_STEPS < 1:
+        raise ValueError(
+            f"step must be at least 1/{MAX_STEPS} (at most {MAX_STEPS} steps: each is a full evaluation, so more "
+            f"take minutes in exact arithmetic); got {step}."
+        )
     if isinstance(step, float):
         count = int(math.floor(1.0 / step + 1e-10)) + 1
     else:
@@ -679,3 +697,6 @@ def castel(points, step=Fraction(1, 20)):
     if exact:
         return _object_array([v for r in rows for v in r], (count, P.shape[1]))
     return np.array(rows, dtype=float)
+
+
+guard_module(globals(), __all__)

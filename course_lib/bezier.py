@@ -18,7 +18,24 @@ from fractions import Fraction
 import numpy as np
 import sympy
 
-from ._validate import as_count, as_params, as_points, as_scalar, is_exact_array, to_float, unify
+from ._validate import (
+    MAX_DEGREE,
+    MAX_FLOAT_DEGREE,
+    MAX_SUBDIVISION_DEPTH,
+    as_bezier_points,
+    as_count,
+    as_number,
+    as_option,
+    as_order,
+    as_params,
+    as_points,
+    as_scalar,
+    as_tolerance,
+    guard_module,
+    is_exact_array,
+    to_float,
+    unify,
+)
 from .bernstein import _basis_rows, _binomials, _exact_zeros, _object_array, bernstein
 from .display import fmt
 
@@ -66,7 +83,7 @@ _MAX_BINOMIAL_DEGREE = 500  # above this the vectorized path falls back to de Ca
 
 
 def _points_and_param(points, t, name="t", *, min_points=1):
-    P = as_points(points, min_points=min_points)
+    P = as_bezier_points(points, min_points=min_points)
     t = as_scalar(t, name)
     return unify(P, t)
 
@@ -298,7 +315,7 @@ def bernstein_sum(points, t):
     >>> bernstein_sum([[1, -2], [2, 1], [3, 1], [4, -1]], Fraction(1, 2))
     array([5/2, 3/8], dtype=object)
     """
-    P = as_points(points)
+    P = as_bezier_points(points)
     n = P.shape[0] - 1
     if isinstance(t, (list, tuple)) or (isinstance(t, np.ndarray) and t.ndim > 0):
         ts = as_params(t)
@@ -387,15 +404,15 @@ def evaluate(points, ts):
     >>> evaluate([0, 0, 1], [2.0, -1.0])
     array([4., 1.])
     """
-    P = as_points(points)
+    P = as_bezier_points(points)
     ts = as_params(ts)
     Pf = to_float(P) if is_exact_array(P) else P
     return _evaluate_float(Pf, ts)
 
 
 def _interval(t0, t1, names=("t0", "t1")):
-    a = as_scalar(t0, names[0])
-    b = as_scalar(t1, names[1])
+    a = as_number(t0, names[0])
+    b = as_number(t1, names[1])
     try:
         ok = bool(a < b)
     except TypeError:
@@ -444,7 +461,7 @@ def evaluate_on_interval(points, t, t0, t1):
     >>> evaluate_on_interval([[0, 0], [2, 4], [4, 0]], 6, 2, 6)
     array([4, 0], dtype=object)
     """
-    P = as_points(points)
+    P = as_bezier_points(points)
     t0, t1 = _interval(t0, t1)
     if isinstance(t, (list, tuple)) or (isinstance(t, np.ndarray) and t.ndim > 0):
         ts = as_params(t)
@@ -539,8 +556,8 @@ def subdivide_repeatedly(points, depth, tau=Fraction(1, 2)):
     [(0, 0), (1/2, 1), (1, 1)]
     [(1, 1), (3/2, 1), (2, 0)]
     """
-    P = as_points(points)
-    depth = as_count(depth, "depth")
+    P = as_bezier_points(points)
+    depth = as_count(depth, "depth", maximum=MAX_SUBDIVISION_DEPTH, why="depth k gives 2**k polygons")
     as_scalar(tau, "tau")
     polygons = [P]
     for _ in range(depth):
@@ -580,8 +597,14 @@ def elevate(points, times=1):
     >>> print(fmt(elevate([[0, 0], [4, 4], [8, 0], [12, 4]])))
     [(0, 0), (3, 3), (6, 2), (9, 1), (12, 4)]
     """
-    P = as_points(points)
+    P = as_bezier_points(points)
     times = as_count(times, "times")
+    top = MAX_DEGREE if is_exact_array(P) else MAX_FLOAT_DEGREE
+    if P.shape[0] - 1 + times > top:
+        raise ValueError(
+            f"times must be at most {top} - n = {top - P.shape[0] + 1} (the degree of {'exact' if top == MAX_DEGREE else 'float'} "
+            f"points is bounded by {top}; beyond it the computation takes minutes); got {times}."
+        )
     exact = is_exact_array(P)
     for _ in range(times):
         n = P.shape[0] - 1
@@ -599,8 +622,8 @@ def elevate(points, times=1):
 
 
 def _same_degree(P, Q, names=("P", "Q")):
-    P = as_points(P, names[0])
-    Q = as_points(Q, names[1])
+    P = as_bezier_points(P, names[0])
+    Q = as_bezier_points(Q, names[1])
     if P.shape[0] != Q.shape[0]:
         low, high = (names[1], names[0]) if Q.shape[0] < P.shape[0] else (names[0], names[1])
         k = abs(P.shape[0] - Q.shape[0])
@@ -723,8 +746,8 @@ def forward_differences(points, r=1):
     >>> print(fmt(forward_differences([[1, 1], [3, 5], [7, 9], [11, 1]], 2)))
     [(2, 0), (0, -12)]
     """
-    P = as_points(points)
-    r = as_count(r, "r")
+    P = as_bezier_points(points)
+    r = as_order(r, "r")
     n = P.shape[0] - 1
     if r > n:
         raise ValueError(f"r must be at most the degree n = {n} (there are n + 1 - r differences of order r); got r={r}.")
@@ -765,8 +788,8 @@ def derivative_points(points, r=1):
     >>> print(fmt(derivative_points([[1, 1], [3, 5]], 2)))
     [(0, 0)]
     """
-    P = as_points(points)
-    r = as_count(r, "r")
+    P = as_bezier_points(points)
+    r = as_order(r, "r")
     return _derivative_points(P, r)
 
 
@@ -796,7 +819,7 @@ def hodograph(points):
     >>> print(fmt(hodograph([[0, 0], [1, 2], [3, 3], [4, 0]])))
     [(3, 6), (6, 3), (3, -9)]
     """
-    return _derivative_points(as_points(points), 1)
+    return _derivative_points(as_bezier_points(points), 1)
 
 
 def _derivative(P: np.ndarray, t, r: int, method: str):
@@ -858,7 +881,7 @@ def derivative(points, t, r=1, method="differences-first"):
     (array([6, -36], dtype=object), array([6, -36], dtype=object))
     """
     P, t = _points_and_param(points, t)
-    r = as_count(r, "r")
+    r = as_order(r, "r")
     if not isinstance(method, str):
         raise TypeError(f"method must be a string, one of {', '.join(_METHODS)}; got {method!r}.")
     if method not in _METHODS:
@@ -938,7 +961,7 @@ def endpoint_curvature(points, end=0):
     >>> endpoint_curvature([[0, 0], [2, 0], [1, 1]], end=1)
     sqrt(2)/4
     """
-    P = as_points(points, min_points=1)
+    P = as_bezier_points(points, min_points=1)
     if end not in (0, 1) or isinstance(end, bool):
         raise ValueError(f"end must be 0 (start, t = 0) or 1 (end, t = 1); got {end!r}.")
     _check_planar_or_space(P, "endpoint_curvature")
@@ -1213,8 +1236,8 @@ def continuity(left, right, left_interval=(0, 1), right_interval=(0, 1), max_ord
     >>> c.C, c.G
     (0, 1)
     """
-    L = as_points(left, "left")
-    R = as_points(right, "right")
+    L = as_bezier_points(left, "left")
+    R = as_bezier_points(right, "right")
     if L.shape[1:] != R.shape[1:]:
         raise ValueError(f"left and right must have points of the same dimension; got shapes {L.shape} and {R.shape}.")
     aL, bL = _pair(left_interval, "left_interval")
@@ -1222,9 +1245,8 @@ def continuity(left, right, left_interval=(0, 1), right_interval=(0, 1), max_ord
     nL, nR = L.shape[0] - 1, R.shape[0] - 1
     if max_order is None:
         max_order = max(nL, nR)
-    max_order = as_count(max_order, "max_order")
-    if not isinstance(tol, (int, float)) or isinstance(tol, bool) or not tol >= 0:
-        raise ValueError(f"tol must be a non-negative number; got {tol!r}.")
+    max_order = as_order(max_order, "max_order")
+    tol = as_tolerance(tol, "tol")
     L, R, hL, hR = unify(L, R, bL - aL, bR - aR)
     exact = is_exact_array(L)
     flat = L.ndim == 1
@@ -1331,7 +1353,7 @@ class PiecewiseBezier:
             raise TypeError(f"pieces must be a sequence of control point sets; got {type(pieces).__name__}.")
         if len(pieces) == 0:
             raise ValueError("pieces must contain at least one piece; got an empty sequence.")
-        arrays = [as_points(p, f"pieces[{j}]") for j, p in enumerate(pieces)]
+        arrays = [as_bezier_points(p, f"pieces[{j}]") for j, p in enumerate(pieces)]
         for j, a in enumerate(arrays):
             if a.shape[1:] != arrays[0].shape[1:]:
                 raise ValueError(
@@ -1340,7 +1362,7 @@ class PiecewiseBezier:
                 )
         if isinstance(breakpoints, (str, bytes)) or not hasattr(breakpoints, "__len__"):
             raise TypeError(f"breakpoints must be a sequence of numbers; got {type(breakpoints).__name__}.")
-        bps = [as_scalar(b, f"breakpoints[{k}]") for k, b in enumerate(breakpoints)]
+        bps = [as_number(b, f"breakpoints[{k}]") for k, b in enumerate(breakpoints)]
         if len(bps) != len(arrays) + 1:
             raise ValueError(
                 f"breakpoints must have one more entry than pieces: expected {len(arrays) + 1} for "
@@ -1374,7 +1396,7 @@ class PiecewiseBezier:
         return max(p.shape[0] - 1 for p in self.pieces)
 
     def _check(self, t):
-        t = as_scalar(t)
+        t = as_number(t)
         lo, hi = self.breakpoints[0], self.breakpoints[-1]
         if not (lo <= t <= hi):
             raise ValueError(f"t={t} is outside the curve's domain [t_0, t_r] = [{lo}, {hi}].")
@@ -1470,7 +1492,7 @@ def integrate(coefficients):
     >>> integrate([1, 1, 1])
     array([0, 1/3, 2/3, 1], dtype=object)
     """
-    P = as_points(coefficients, "coefficients")
+    P = as_bezier_points(coefficients, "coefficients")
     n = P.shape[0] - 1
     exact = is_exact_array(P)
     zero = _zero_point(P)
@@ -1510,7 +1532,7 @@ def explicit_area(coefficients):
     >>> explicit_area([0, 0, 1])        # integral of t^2 on [0, 1]
     1/3
     """
-    P = as_points(coefficients, "coefficients", max_ndim=1)
+    P = as_bezier_points(coefficients, "coefficients", max_ndim=1)
     n = P.shape[0] - 1
     total = P[0]
     for v in P[1:]:
@@ -1546,7 +1568,7 @@ def explicit_points(ys):
     >>> print(fmt(explicit_points([0, 2, 1])))
     [(0, 0), (1/2, 2), (1, 1)]
     """
-    Y = as_points(ys, "ys", min_points=2, max_ndim=1)
+    Y = as_bezier_points(ys, "ys", min_points=2, max_ndim=1)
     n = Y.shape[0] - 1
     if is_exact_array(Y):
         return _object_array([v for i in range(n + 1) for v in (sympy.Rational(i, n), Y[i])], (n + 1, 2))
@@ -1669,6 +1691,7 @@ def in_convex_hull(point, points, tol=1e-12):
     """
     if isinstance(point, (str, bytes)) or not hasattr(point, "__len__"):
         raise TypeError(f"point must be a sequence of two coordinates; got {point!r}.")
+    tol = as_tolerance(tol, "tol")
     p = _hull_points([list(point)], "point")[0]
     P = _hull_points(points)
     p, P = unify(p, P)
@@ -1739,7 +1762,7 @@ def affine_map(points, matrix, offset=None):
     dim = P2.shape[1]
     if flat and not isinstance(matrix, (list, tuple, np.ndarray)):
         matrix = [[matrix]]
-    A = as_points(matrix, "matrix")
+    A = as_bezier_points(matrix, "matrix")
     if A.ndim != 2 or A.shape != (dim, dim):
         raise ValueError(f"matrix must be {dim} x {dim} for points of dimension {dim}; got shape {A.shape}.")
     if offset is None:
@@ -1747,7 +1770,7 @@ def affine_map(points, matrix, offset=None):
     else:
         if not isinstance(offset, (list, tuple, np.ndarray)):
             offset = [offset]
-        v = as_points(offset, "offset", max_ndim=1)
+        v = as_bezier_points(offset, "offset", max_ndim=1)
         if v.shape != (dim,):
             raise ValueError(f"offset must have {dim} coordinates for points of dimension {dim}; got {v.shape[0]}.")
     P2, A, v = unify(P2, A, v)
@@ -1808,12 +1831,12 @@ def quarter_circle_cubic(radius=1, center=(0, 0), quadrant=1):
     >>> print(fmt(quarter_circle_cubic(quadrant=2)))
     [(-1, 0), (-1, -4/3 + 4*sqrt(2)/3), (4/3 - 4*sqrt(2)/3, 1), (0, 1)]
     """
-    r = as_scalar(radius, "radius")
+    r = as_number(radius, "radius")
     if not r > 0:
         raise ValueError(f"radius must be positive; got {r}.")
     if isinstance(center, (str, bytes)) or not hasattr(center, "__len__"):
         raise TypeError(f"center must be a pair of numbers; got {center!r}.")
-    q = as_points(list(center), "center", max_ndim=1)
+    q = as_bezier_points(list(center), "center", max_ndim=1)
     if q.shape != (2,):
         raise ValueError(f"center must have 2 coordinates; got {q.shape[0]}.")
     quadrant = as_count(quadrant, "quadrant", minimum=1)
@@ -1831,3 +1854,6 @@ def quarter_circle_cubic(radius=1, center=(0, 0), quadrant=1):
     if exact:
         return _tidy(_object_array([sympy.sympify(v) for v in coords], (4, 2)))
     return np.array(coords, dtype=float).reshape(4, 2)
+
+
+guard_module(globals(), __all__)

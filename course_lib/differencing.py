@@ -13,7 +13,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validate import as_count, as_points, as_scalar, is_exact_array, to_float
+from ._validate import (
+    MAX_STEPS,
+    as_bezier_points,
+    as_count,
+    as_points,
+    as_scalar,
+    guard_module,
+    is_exact_array,
+    to_float,
+)
 from .bezier import _point
 from .bernstein import _exact_zeros, _object_array
 
@@ -21,7 +30,7 @@ __all__ = ["difference_table", "extend", "extended_table", "forward_evaluate", "
 
 
 def _values(values, name="values"):
-    return as_points(values, name)
+    return as_bezier_points(values, name)
 
 
 def _rows(V: np.ndarray) -> list:
@@ -125,7 +134,7 @@ def extend(values, k):
     array([-24, -117, -328], dtype=object)
     """
     V = _values(values)
-    k = as_count(k, "k")
+    k = as_count(k, "k", maximum=MAX_STEPS, why="each step adds a row; more take minutes in exact arithmetic")
     return _stack(_extend(V, k), V)
 
 
@@ -168,7 +177,7 @@ def extended_table(values, k):
     0 0 0 0 0 0 0 0
     """
     V = _values(values)
-    k = as_count(k, "k")
+    k = as_count(k, "k", maximum=MAX_STEPS, why="each step adds a row; more take minutes in exact arithmetic")
     rows = [list(r) for r in _rows(V)[:-1]]
     n = V.shape[0] - 1
     for _ in range(k):
@@ -231,8 +240,8 @@ def forward_evaluate(power_coefficients, t0, delta, k):
     >>> forward_evaluate([0, 0, 0, 1], 0, 1, 5)           # t^3
     array([0, 1, 8, 27, 64, 125], dtype=object)
     """
-    A = as_points(power_coefficients, "power_coefficients")
-    k = as_count(k, "k")
+    A = as_bezier_points(power_coefficients, "power_coefficients")
+    k = as_count(k, "k", maximum=MAX_STEPS, why="each step adds a row; more take minutes in exact arithmetic")
     n = A.shape[0] - 1
     A, ts = _parameters(A, t0, delta, min(k, n) + 1)
     direct = []
@@ -280,9 +289,12 @@ def forward_evaluate_bezier(points, t0, delta, k):
     >>> print(fmt(forward_evaluate_bezier([[0, 0], [1, 2], [2, 0]], 0, Fraction(1, 2), 4)))
     [(0, 0), (1, 1), (2, 0), (3, -3), (4, -8)]
     """
-    P = as_points(points)
-    k = as_count(k, "k")
+    P = as_bezier_points(points)
+    k = as_count(k, "k", maximum=MAX_STEPS, why="each step adds a row; more take minutes in exact arithmetic")
     n = P.shape[0] - 1
     P, ts = _parameters(P, t0, delta, min(k, n) + 1)
     direct = [_point(P, t) for t in ts]
     return _forward(direct, k, P, n)
+
+
+guard_module(globals(), __all__)

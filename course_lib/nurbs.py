@@ -28,7 +28,20 @@ import numpy as np
 import sympy
 
 from . import bspline as _bs
-from ._validate import as_count, as_degree, as_params, as_points, as_scalar, as_weights, is_exact_array, to_float
+from ._validate import (
+    as_count,
+    as_degree,
+    as_number,
+    as_option,
+    as_order,
+    as_params,
+    as_points,
+    as_scalar,
+    as_weights,
+    guard_module,
+    is_exact_array,
+    to_float,
+)
 from .display import fmt_number
 
 __all__ = [
@@ -459,7 +472,7 @@ def derivatives(points, weights, knots, degree, t, r=1):
     (array([1, 0], dtype=object), array([0, 1], dtype=object))
     """
     P, w, U, d, exact, (t,) = _setup(points, weights, knots, degree, (t, "t"))
-    r = as_count(r, "r", minimum=0)
+    r = as_order(r, "r")
     _bs._span(U, d, t)
     H = _homogeneous(P, w, exact)
     fs, gs = [], []
@@ -561,13 +574,15 @@ def circle(radius=1, center=(0, 0), kind="seven"):
     >>> de_boor(P, w, U, d, sympy.Rational(1, 8))
     array([4/5, 3/5], dtype=object)
     """
-    rad = as_scalar(radius, "radius")
+    rad = as_number(radius, "radius")
     if not rad > 0:
         raise ValueError(f"radius must be positive; got {fmt_number(rad)}.")
     c = as_points([center], "center")
     if c.ndim != 2 or c.shape[1] != 2:
         raise ValueError(f"center must be a point of the plane (2 coordinates); got {center!r}.")
     c = c[0]
+    if not isinstance(kind, str):
+        raise TypeError(f"kind must be the string 'seven' or 'nine'; got {kind!r} ({type(kind).__name__}).")
     if kind == "seven":
         unit = [[1, 0], [1, 1], [-1, 1], [-1, 0], [-1, -1], [1, -1], [1, 0]]
         h = sympy.Rational(1, 2)
@@ -594,3 +609,6 @@ def circle(radius=1, center=(0, 0), kind="seven"):
     if not exact:
         return to_float(P), to_float(W), to_float(K), 2
     return P, W, K, 2
+
+
+guard_module(globals(), __all__)

@@ -25,7 +25,21 @@ from . import bezier as _bezier
 from . import bspline as _bspline
 from . import nurbs as _nurbs
 from . import rational as _rational
-from ._validate import as_count, as_params, as_points, as_scalar, as_weights, is_exact_array, to_float
+from ._validate import (
+    MAX_SAMPLES,
+    as_count,
+    as_degree,
+    as_number,
+    as_params,
+    as_points,
+    as_samples,
+    as_scalar,
+    as_tolerance,
+    as_weights,
+    guard_module,
+    is_exact_array,
+    to_float,
+)
 
 __all__ = [
     "PALETTE",
@@ -130,7 +144,7 @@ def style(name, **overrides):
     >>> style("curve", lw=1)["lw"]
     1
     """
-    if name not in _STYLES:
+    if not isinstance(name, str) or name not in _STYLES:
         raise ValueError(f"style name must be one of {sorted(_STYLES)}; got {name!r}.")
     out = dict(_STYLES[name])
     out.update(overrides)
@@ -155,13 +169,32 @@ def level_color(r):
 
 
 def _num(num, minimum=2):
-    return as_count(num, "num", minimum=minimum)
+    return as_samples(num, "num", minimum=minimum)
+
+
+def _flag(value, name):
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False; got {value!r} ({type(value).__name__}).")
+    return bool(value)
+
+
+def _line_kwargs(kwargs, name="kwargs"):
+    """Refuse keyword arguments that matplotlib's Line2D would reject, before anything is drawn."""
+    if not kwargs:
+        return kwargs
+    from matplotlib.lines import Line2D
+
+    try:
+        Line2D([], []).set(**{k: v for k, v in kwargs.items() if k != "label"})
+    except (AttributeError, TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be Line2D properties with valid values; {exc}") from None
+    return kwargs
 
 
 def _interval(interval, name="interval"):
     if not isinstance(interval, (tuple, list)) or len(interval) != 2:
         raise TypeError(f"{name} must be a pair (a, b) of numbers; got {interval!r}.")
-    a, b = (float(as_scalar(v, name)) for v in interval)
+    a, b = (float(as_number(v, f"{name}[{k}]")) for k, v in enumerate(interval))
     if not a < b:
         raise ValueError(f"{name} must satisfy a < b; got ({a}, {b}).")
     return a, b
@@ -346,7 +379,7 @@ def basis_samples(degree, knots, num=300):
     ([0.0, 1.0, 2.0], [[0.0], [1.0], [0.0]])
     """
     U = to_float(_bspline.validate_knots(knots))
-    d = as_count(degree, "degree")
+    d = as_degree(degree, "degree")
     count = len(U) - d - 1
     if count < 1:
         raise ValueError(f"Degree {d} needs at least degree + 2 = {d + 2} knots for one basis function; got {len(U)} knots.")
@@ -535,7 +568,7 @@ def curvature_comb(points, ts, scale, weights=None):
     P = as_points(points, "points")
     if P.ndim != 2 or P.shape[1] != 2:
         raise ValueError(f"points must be planar (2 coordinates each) for a curvature comb; got shape {P.shape}.")
-    s = float(as_scalar(scale, "scale"))
+    s = float(as_number(scale, "scale"))
     ts = as_params(ts, "ts")
     if weights is None:
         Pf = to_float(P)
@@ -627,7 +660,7 @@ def point_on_curve_index(knots, degree, value):
     >>> point_on_curve_index([0, 0, 0, 1, 2, 3, 3, 3], 2, 2) is None
     True
     """
-    d = as_count(degree, "degree")
+    d = as_degree(degree, "degree")
     U = _bspline.validate_knots(knots, d)
     r = _bspline.find_span(U, d, value)
     exact = is_exact_array(U)
@@ -682,7 +715,20 @@ def view_limits(*arrays, margin=0.12, equal=True, min_span=1.0):
     >>> view_limits([[0, 0], [2, 1]], margin=0.5)
     ((-1.0, 3.0), (-1.5, 2.5))
     """
-    pts = [_float_array(a).reshape(-1, 2) for a in arrays]
+    margin = as_tolerance(margin, "margin")
+    equal = _flag(equal, "equal")
+    min_span = as_tolerance(min_span, "min_span")
+    pts = []
+    for k, a in enumerate(arrays):
+        try:
+            A = _float_array(a)
+        except (TypeError, ValueError):
+            raise TypeError(f"arrays[{k}] must be an array of 2-D points; got {type(a).__name__}.") from None
+        if A.dtype.kind not in "fiu" or (A.size % 2):
+            raise ValueError(f"arrays[{k}] must be an array of 2-D points (an even number of numbers); got shape {A.shape}.")
+        if A.size > 2 * MAX_SAMPLES * 10:
+            raise ValueError(f"arrays[{k}] must hold at most {20 * MAX_SAMPLES} numbers; got {A.size}.")
+        pts.append(A.astype(float).reshape(-1, 2))
     pts = np.vstack([p for p in pts if len(p)]) if any(len(p) for p in pts) else np.zeros((0, 2))
     pts = pts[np.all(np.isfinite(pts), axis=1)]
     if not len(pts):
@@ -704,10 +750,13 @@ def nice_step(span, lines=8):
     >>> nice_step(10), nice_step(3), nice_step(0.7)
     (2.0, 0.5, 0.1)
     """
-    span = float(as_scalar(span, "span"))
+    span = float(as_number(span, "span"))
     if not span > 0:
         raise ValueError(f"span must be positive; got {span}.")
-    raw = span / max(int(lines), 1)
+    lines = as_count(lines, "lines", minimum=1, maximum=MAX_SAMPLES, why="a grid of more lines is unreadable")
+    raw = span / lines
+    if not raw > 0:
+        raise ValueError(f"span / lines must be a positive float; got {span} / {lines}.")
     power = 10.0 ** math.floor(math.log10(raw))
     for f in (1, 2, 5, 10):
         if f * power >= raw:
@@ -738,10 +787,16 @@ def grid_segments(xlim, ylim, step):
     >>> grid_segments((0, 1), (0, 1), 1).tolist()
     [[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]], [[0.0, 0.0], [1.0, 0.0]], [[0.0, 1.0], [1.0, 1.0]]]
     """
-    step = float(as_scalar(step, "step"))
+    step = float(as_number(step, "step"))
     if not step > 0:
         raise ValueError(f"step must be positive; got {step}.")
-    (x0, x1), (y0, y1) = (tuple(map(float, xlim)), tuple(map(float, ylim)))
+    (x0, x1), (y0, y1) = _interval(xlim, "xlim"), _interval(ylim, "ylim")
+    lines = (x1 - x0) / step + (y1 - y0) / step
+    if not lines <= _MAX_GRID_LINES:
+        raise ValueError(
+            f"step must give at most {_MAX_GRID_LINES} grid lines (more are unreadable and slow to draw); "
+            f"step={step} gives about {lines:.3g} for xlim={xlim}, ylim={ylim}."
+        )
     xs = np.arange(math.ceil(x0 / step - 1e-9), math.floor(x1 / step + 1e-9) + 1) * step
     ys = np.arange(math.ceil(y0 / step - 1e-9), math.floor(y1 / step + 1e-9) + 1) * step
     segs = [[[x, y0], [x, y1]] for x in xs] + [[[x0, y], [x1, y]] for y in ys]
@@ -751,6 +806,16 @@ def grid_segments(xlim, ylim, step):
 # ----------------------------------------------------------------------------------------------
 # drawing
 # ----------------------------------------------------------------------------------------------
+
+
+_MAX_GRID_LINES = 10_000
+
+
+def _axes_type(ax):
+    from matplotlib.axes import Axes
+
+    if not isinstance(ax, Axes):
+        raise TypeError(f"ax must be a matplotlib Axes or None; got {type(ax).__name__}.")
 
 
 def _axes(ax, equal=True):
@@ -805,6 +870,12 @@ def plot_control_polygon(points, ax=None, *, labels=False, name="b", **kwargs):
     >>> ax.lines[0].get_xydata().tolist(), len(ax.texts)
     ([[1.0, -2.0], [2.0, 1.0], [3.0, 1.0], [4.0, -1.0]], 4)
     """
+    if ax is not None:
+        _axes_type(ax)
+    labels = _flag(labels, "labels")
+    _line_kwargs(kwargs)
+    if not isinstance(name, str):
+        raise TypeError(f"name must be a string (the letter of the labels); got {name!r}.")
     ax = _axes(ax)
     P = _xy(points)
     ax.plot(P[:, 0], P[:, 1], **style("polygon", label="control polygon", **kwargs))
@@ -843,6 +914,12 @@ def plot_bezier(points, ax=None, *, num=200, interval=(0, 1), polygon=True, hull
     >>> ax.lines[0].get_xydata().tolist(), len(ax.patches)
     ([[1.0, -2.0], [2.5, 0.375], [4.0, -1.0]], 1)
     """
+    if ax is not None:
+        _axes_type(ax)
+    polygon = _flag(polygon, "polygon")
+    hull = _flag(hull, "hull")
+    labels = _flag(labels, "labels")
+    _line_kwargs(kwargs)
     ax = _axes(ax)
     _, xy = bezier_samples(points, num, interval)
     ax.plot(xy[:, 0], xy[:, 1], **style("curve", **{"label": "Bézier curve", **kwargs}))
@@ -883,6 +960,9 @@ def plot_casteljau_construction(levels, ax=None, *, upto=None, curve=True):
     >>> ax.lines[-1].get_xydata().tolist()
     [[2.5, 0.375]]
     """
+    if ax is not None:
+        _axes_type(ax)
+    curve = _flag(curve, "curve")
     ax = _axes(ax)
     polys = level_polylines(levels, upto)
     if curve:
@@ -923,6 +1003,11 @@ def plot_rational(points, weights, ax=None, *, num=200, polygon=True, labels=Fal
     >>> ax.lines[0].get_xydata().tolist()
     [[1.0, 0.0], [0.6, 0.8], [0.0, 1.0]]
     """
+    if ax is not None:
+        _axes_type(ax)
+    polygon = _flag(polygon, "polygon")
+    labels = _flag(labels, "labels")
+    _line_kwargs(kwargs)
     ax = _axes(ax)
     _, xy = rational_samples(points, weights, num)
     ax.plot(xy[:, 0], xy[:, 1], **style("curve", **{"label": "rational Bézier curve", **kwargs}))
@@ -959,6 +1044,12 @@ def plot_bspline(points, knots, degree, ax=None, *, num=200, polygon=True, knot_
     >>> ax.lines[1].get_xydata().tolist()
     [[0.0, 0.0], [8.0, 12.0], [16.0, 4.0]]
     """
+    if ax is not None:
+        _axes_type(ax)
+    polygon = _flag(polygon, "polygon")
+    knot_points = _flag(knot_points, "knot_points")
+    labels = _flag(labels, "labels")
+    _line_kwargs(kwargs)
     ax = _axes(ax)
     _, xy = bspline_samples(points, knots, degree, num)
     ax.plot(xy[:, 0], xy[:, 1], **style("curve", **{"label": "B-spline curve", **kwargs}))
@@ -1038,6 +1129,9 @@ def plot_basis(degree, knots, ax=None, *, num=300, total=True, highlight=None):
     >>> len(ax.lines), len(ax.patches)
     (6, 1)
     """
+    if ax is not None:
+        _axes_type(ax)
+    total = _flag(total, "total")
     ax = _axes(ax, equal=False)
     ts, N = basis_samples(degree, knots, num)
     for i in range(N.shape[1]):
@@ -1086,6 +1180,11 @@ def plot_nurbs(points, weights, knots, degree, ax=None, *, num=200, polygon=True
     >>> len(ax.lines)
     3
     """
+    if ax is not None:
+        _axes_type(ax)
+    polygon = _flag(polygon, "polygon")
+    unit_circle = _flag(unit_circle, "unit_circle")
+    _line_kwargs(kwargs)
     ax = _axes(ax)
     if unit_circle:
         phi = np.linspace(0, 2 * np.pi, 361)
@@ -1163,6 +1262,9 @@ def plot_curvature_comb(points, ax=None, *, weights=None, num=80, scale=None, cu
     """
     from matplotlib.collections import LineCollection
 
+    if ax is not None:
+        _axes_type(ax)
+    curve = _flag(curve, "curve")
     ax = _axes(ax)
     ts = np.linspace(0, 1, _num(num))
     if scale is None:
@@ -1325,3 +1427,5 @@ def inline_figures(crop=False):
     InlineBackend.instance(parent=shell).print_figure_kwargs = {"bbox_inches": "tight" if crop else None}
     return True
 
+
+guard_module(globals(), __all__, allow_nonfinite=("curvature_comb", "view_limits"))

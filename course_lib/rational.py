@@ -34,7 +34,20 @@ import numpy as np
 import sympy
 from sympy.simplify.radsimp import rad_rationalize
 
-from ._validate import as_count, as_params, as_points, as_scalar, as_weights, to_float
+from ._validate import (
+    WEIGHT_RTOL,
+    as_bezier_points,
+    as_count,
+    as_number,
+    as_order,
+    as_params,
+    as_points,
+    as_scalar,
+    as_tolerance,
+    as_weights,
+    guard_module,
+    to_float,
+)
 
 __all__ = [
     "homogeneous",
@@ -180,7 +193,7 @@ def _require_positive(x, name: str, why: str):
 
 def _curve(points, weights, *, min_points: int = 1):
     """Validate control points and weights; return ``(P, w, flat)`` with ``P`` of shape (n+1, dim)."""
-    P = as_points(points, "points", min_points=min_points)
+    P = as_bezier_points(points, "points", min_points=min_points)
     flat = P.ndim == 1
     if flat:
         P = P.reshape(-1, 1)
@@ -369,16 +382,17 @@ def project(hpoints):
            [1, 2],
            [1, 2]], dtype=object)
     """
-    H = as_points(hpoints, "hpoints")
+    H = as_bezier_points(hpoints, "hpoints")
     if H.ndim != 2 or H.shape[1] < 2:
         raise ValueError(
             "hpoints must be rows (X_1, ..., X_d, W) with at least two coordinates each; got shape "
             f"{H.shape}."
         )
     for i, row in enumerate(H):
-        if _is_zero(row[-1]):
+        if _is_zero(row[-1]) or (H.dtype != object and abs(row[-1]) <= WEIGHT_RTOL * float(np.max(np.abs(row)))):
             raise ValueError(
-                f"Homogeneous points must have W != 0 to be projected; row {i} = {_text(row)} has W = 0, "
+                f"Homogeneous points (hpoints) must have W != 0 to be projected (a float W counts as 0 when "
+                f"|W| <= {WEIGHT_RTOL:g} * max |X_j, W|); row {i} = {_text(row)} has W = {_text(row[-1])}, "
                 f"a point at infinity in the direction {_text(row[:-1])}."
             )
     return _tidy(H[:, :-1] / H[:, -1:])
@@ -810,7 +824,7 @@ def rational_derivatives(points, weights, t, r):
     >>> rational_derivatives([[1, 0], [1, 1], [0, 1]], [1, 1, 2], 0, 3)
     [array([1, 0], dtype=object), array([0, 2], dtype=object), array([-4, 0], dtype=object), array([0, -12], dtype=object)]
     """
-    r = as_count(r, "r")
+    r = as_order(r, "r")
     P, w, flat = _curve(points, weights)
     t = as_scalar(t, "t")
     exact = _all_exact(P, w, t)
@@ -896,7 +910,7 @@ def rational_derivatives_at(points, weights, ts, r):
            [ -4.,   0.],
            [  0., -12.]])
     """
-    r = as_count(r, "r")
+    r = as_order(r, "r")
     D, ts, flat = _float_curve(points, weights, ts)
     n, d = len(D) - 1, D.shape[1] - 1
     hder = np.zeros((r + 1, len(ts), d + 1))
@@ -1170,7 +1184,9 @@ def reparametrize(weights, b):
     >>> reparametrize([1, 1, 2], 2)
     array([1, 2, 8], dtype=object)
     """
-    w = as_points(weights, "weights", max_ndim=1)
+    w = as_bezier_points(weights, "weights", max_ndim=1)
+    if all(_is_zero(v) for v in w):
+        raise ValueError(f"weights must not all be zero (the curve would be undefined); got {_text(w)}.")
     b = as_scalar(b, "b")
     _require_positive(b, "b", "the substitution t = b u/((1 - u) + b u) must map [0, 1] onto [0, 1]")
     exact = _all_exact(w, b)
@@ -1227,7 +1243,7 @@ def _arc_args(theta, radius, center, start):
     theta = as_scalar(theta, "theta")
     radius = as_scalar(radius, "radius")
     _require_positive(radius, "radius", "a circle has a positive radius")
-    C = as_points(center, "center", max_ndim=1)
+    C = as_bezier_points(center, "center", max_ndim=1)
     if C.shape != (2,):
         raise ValueError(f"center must be a 2-D point (x, y); got {C.shape[0]} coordinates.")
     start = as_scalar(start, "start")
@@ -1552,7 +1568,7 @@ def shape_factor(weights):
 
 
 def _quadratic_weights(weights):
-    w = as_points(weights, "weights", max_ndim=1)
+    w = as_bezier_points(weights, "weights", max_ndim=1)
     if len(w) != 3:
         raise ValueError(f"A quadratic rational Bézier curve has 3 weights (w_0, w_1, w_2); got {len(w)}.")
     if all(_is_zero(v) for v in w):
@@ -1601,6 +1617,7 @@ def conic_type(weights, rtol=1e-12):
     ('ellipse', 'parabola', 'hyperbola')
     """
     w = _quadratic_weights(weights)
+    rtol = as_tolerance(rtol, "rtol")
     disc = w[1] ** 2 - w[0] * w[2]
     if w.dtype == object:
         disc = sympy.simplify(disc)
@@ -1668,6 +1685,7 @@ def is_circular_arc(points, weights, rtol=1e-9):
     False
     """
     P, w, flat = _curve(points, weights)
+    rtol = as_tolerance(rtol, "rtol")
     if len(P) != 3:
         raise ValueError(f"is_circular_arc needs the 3 control points of a quadratic curve; got {len(P)}.")
     _require_nonzero_weights(w, range(3), "a zero weight is a point at infinity, not a control point of an arc")
@@ -1737,7 +1755,7 @@ def projective_map(points, weights, matrix):
     """
     P, w, flat = _curve(points, weights)
     d = P.shape[1]
-    M = as_points(matrix, "matrix")
+    M = as_bezier_points(matrix, "matrix")
     if M.ndim != 2 or M.shape != (d + 1, d + 1):
         raise ValueError(
             f"matrix must have shape ({d + 1}, {d + 1}) (dim + 1 for {d}-D points, acting on homogeneous row "
@@ -1786,12 +1804,12 @@ def affine_map(points, matrix, offset=None):
            [0, 1],
            [0, 0]], dtype=object)
     """
-    P = as_points(points, "points")
+    P = as_bezier_points(points, "points")
     flat = P.ndim == 1
     if flat:
         P = P.reshape(-1, 1)
     d = P.shape[1]
-    A = as_points(matrix, "matrix")
+    A = as_bezier_points(matrix, "matrix")
     if A.ndim != 2 or A.shape[0] != d:
         raise ValueError(
             f"matrix must have {d} rows (one per coordinate of the {d}-D points, row-vector convention "
@@ -1801,7 +1819,7 @@ def affine_map(points, matrix, offset=None):
     if offset is None:
         o = np.array([sympy.Integer(0)] * k, dtype=object)
     else:
-        o = as_points(offset, "offset", max_ndim=1)
+        o = as_bezier_points(offset, "offset", max_ndim=1)
         if o.shape != (k,):
             raise ValueError(f"offset must have {k} coordinates (the columns of matrix); got {o.shape[0]}.")
     exact = _all_exact(P, A, o)
@@ -1810,3 +1828,6 @@ def affine_map(points, matrix, offset=None):
     if flat and k == 1:
         out = out[:, 0]
     return _tidy(out)
+
+
+guard_module(globals(), __all__)
