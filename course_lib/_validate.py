@@ -51,6 +51,7 @@ __all__ = [
     "as_samples",
     "public",
     "guard_module",
+    "check_table_fields",
     "unify",
     "to_float",
 ]
@@ -697,7 +698,8 @@ def public(func, *, allow_inf: bool = False, check_result: bool = True):
 
 
 def guard_module(namespace: dict, names, *, allow_inf=(), allow_nonfinite=()) -> None:
-    """Wrap the public functions ``names`` of a module namespace with :func:`public` (classes stay).
+    """Wrap the public functions ``names`` of a module namespace, and the constructors and public
+    methods of its public classes, with :func:`public`.
 
     ``allow_inf`` / ``allow_nonfinite`` name functions whose documented result may be infinite / NaN.
     """
@@ -705,6 +707,10 @@ def guard_module(namespace: dict, names, *, allow_inf=(), allow_nonfinite=()) ->
         obj = namespace[n]
         if inspect.isfunction(obj):
             namespace[n] = public(obj, allow_inf=n in allow_inf, check_result=n not in allow_nonfinite)
+        elif inspect.isclass(obj):
+            for attr, member in list(vars(obj).items()):
+                if inspect.isfunction(member) and (attr == "__init__" or not attr.startswith("_")):
+                    setattr(obj, attr, public(member))
 
 
 def unify(*items):
@@ -733,3 +739,38 @@ def as_bezier_points(points, name: str = "points", **options):
             f"float points allow degree <= {MAX_FLOAT_DEGREE}); got {len(P)}."
         )
     return P
+
+
+def check_table_fields(table, ints=(), scalars=(), lists_of_dicts=(), dicts=(), arrays=(), tuples=(), strings=()):
+    """Validate the fields of a result record (a table built by the library or by hand).
+
+    ``ints`` are indices / orders (integers >= -1), ``scalars`` real numbers (symbols allowed),
+    ``lists_of_dicts`` lists of ``{index: value}`` levels; every number inside must be finite.
+    """
+    kind = type(table).__name__
+    for name in ints:
+        as_count(getattr(table, name), f"{kind}.{name}", minimum=-1)
+    for name in scalars:
+        as_scalar(getattr(table, name), f"{kind}.{name}")
+    for name in lists_of_dicts:
+        v = getattr(table, name)
+        if not isinstance(v, list) or not all(isinstance(level, dict) for level in v):
+            raise TypeError(f"{kind}.{name} must be a list of dicts (one level each); got {_describe(v)}.")
+    for name in dicts:
+        if not isinstance(getattr(table, name), dict):
+            raise TypeError(f"{kind}.{name} must be a dict; got {_describe(getattr(table, name))}.")
+    for name in arrays:
+        v = getattr(table, name)
+        if not isinstance(v, np.ndarray):
+            raise TypeError(f"{kind}.{name} must be a numpy array; got {_describe(v)}.")
+    for name in tuples:
+        v = getattr(table, name)
+        if not isinstance(v, tuple):
+            raise TypeError(f"{kind}.{name} must be a tuple; got {_describe(v)}.")
+    for name in strings:
+        v = getattr(table, name)
+        if not isinstance(v, str):
+            raise TypeError(f"{kind}.{name} must be a string; got {_describe(v)}.")
+    for f in dataclasses.fields(table):
+        if _non_finite(getattr(table, f.name)):
+            raise ValueError(f"{kind}.{f.name} must hold finite numbers only; it holds a NaN or an infinity.")

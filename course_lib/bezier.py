@@ -19,6 +19,7 @@ import numpy as np
 import sympy
 
 from ._validate import (
+    check_table_fields,
     MAX_DEGREE,
     MAX_FLOAT_DEGREE,
     MAX_SUBDIVISION_DEPTH,
@@ -1155,6 +1156,9 @@ class Continuity:
     derivatives_left: tuple
     derivatives_right: tuple
     notes: str
+
+    def __post_init__(self):
+        check_table_fields(self, ints=("C", "G"), tuples=("derivatives_left", "derivatives_right"), strings=("notes",))
 
 
 def _pair(interval, name):

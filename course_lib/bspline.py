@@ -30,6 +30,8 @@ import numpy as np
 import sympy
 
 from ._validate import (
+    check_table_fields,
+    check_table_fields,
     _WHY_POINTS,
     MAX_POINTS,
     as_count,
@@ -927,6 +929,9 @@ class DeBoorTable:
     points: list = field(default_factory=list)
     alphas: list = field(default_factory=list)
 
+    def __post_init__(self):
+        check_table_fields(self, ints=("span",), scalars=("t",), lists_of_dicts=("points", "alphas"))
+
     @property
     def degree(self) -> int:
         return len(self.points) - 1
@@ -1274,6 +1279,9 @@ class KnotInsertionTable:
     alphas: dict
     new_points: np.ndarray
     new_knots: np.ndarray
+
+    def __post_init__(self):
+        check_table_fields(self, ints=("s",), scalars=("t",), dicts=("alphas",), arrays=("new_points", "new_knots"))
 
 
 def _insert_once(P, U, d, t, exact):

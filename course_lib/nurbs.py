@@ -29,6 +29,7 @@ import sympy
 
 from . import bspline as _bs
 from ._validate import (
+    check_table_fields,
     as_count,
     as_degree,
     as_number,
@@ -175,6 +176,9 @@ class RationalDeBoorTable:
     points: list = field(default_factory=list)
     weights: list = field(default_factory=list)
     alphas: list = field(default_factory=list)
+
+    def __post_init__(self):
+        check_table_fields(self, ints=("span",), scalars=("t",), lists_of_dicts=("points", "weights", "alphas"))
 
     @property
     def degree(self) -> int:
