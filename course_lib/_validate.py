@@ -29,6 +29,7 @@ __all__ = [
     "MAX_POINTS",
     "MAX_SAMPLES",
     "MAX_ORDER",
+    "MAX_RATIONAL_ORDER",
     "MAX_STEPS",
     "MAX_SUBDIVISION_DEPTH",
     "MAX_EXACT_DIGITS",
@@ -51,6 +52,7 @@ __all__ = [
     "as_samples",
     "public",
     "guard_module",
+    "exact_sqrt",
     "check_table_fields",
     "unify",
     "to_float",
@@ -76,6 +78,8 @@ _WHY_SAMPLES = "larger grids only cost time and memory, a plot needs a few hundr
 #: Largest derivative order (orders above the degree give the zero curve, far larger ones are typos).
 MAX_ORDER = 1_000
 _WHY_ORDER = "any order above the degree gives the zero curve already"
+#: Largest derivative order of a rational curve or NURBS (these need every lower order).
+MAX_RATIONAL_ORDER = 32
 #: Most steps of a stepping loop (castel's parameter steps, forward-difference steps).
 MAX_STEPS = 10_000
 _WHY_STEPS = "each step is a full evaluation, so more take minutes in exact arithmetic"
@@ -83,7 +87,7 @@ _WHY_STEPS = "each step is a full evaluation, so more take minutes in exact arit
 MAX_SUBDIVISION_DEPTH = 12
 _WHY_DEPTH = "depth k gives 2**k polygons"
 #: Most decimal digits in the numerator or denominator of one exact number.
-MAX_EXACT_DIGITS = 1_000
+MAX_EXACT_DIGITS = 400  # every float, read exactly, has fewer digits
 _MAX_EXACT_BITS = int(MAX_EXACT_DIGITS * 3.3219280948873626) + 1
 #: Relative tolerance under which a float weight counts as zero: |w_i| <= WEIGHT_RTOL * max_j |w_j|.
 WEIGHT_RTOL = 1e-12
@@ -91,8 +95,21 @@ WEIGHT_RTOL = 1e-12
 _NON_FINITE = (sympy.nan, sympy.zoo, sympy.oo, -sympy.oo)
 
 
+def _show(value) -> str:
+    """``str`` of a value for a message; integers too long to print are described by their length."""
+    if isinstance(value, (int, np.integer, sympy.Integer)) and not isinstance(value, bool) and abs(int(value)).bit_length() > 3000:
+        return f"an integer of about {int(abs(int(value)).bit_length() * 0.30103)} digits"
+    try:
+        return str(value)
+    except ValueError:
+        return f"a {type(value).__name__} too long to print"
+
+
 def _describe(value) -> str:
-    text = repr(value)
+    try:
+        text = repr(value)
+    except ValueError:  # an integer beyond Python's printing limit
+        text = _show(value)
     if len(text) > 60:
         text = text[:57] + "..."
     return f"{text} ({type(value).__name__})"
@@ -223,7 +240,8 @@ def as_points(points, name: str = "points", *, min_points: int = 1, max_ndim: in
         Shape ``(n + 1,)`` or ``(n + 1, dim)``; ``dtype=object`` of sympy numbers when every entry is
         exact, ``float64`` otherwise.
     """
-    if (isinstance(points, (str, bytes)) or points is None or np.isscalar(points) or isinstance(points, sympy.Basic)
+    if (isinstance(points, (str, bytes, set, frozenset, dict)) or points is None or np.isscalar(points)
+            or isinstance(points, sympy.Basic)
             or (isinstance(points, np.ndarray) and points.ndim == 0)):
         raise TypeError(f"{name} must be a sequence of points (one row per point); got {_describe(points)}.")
     try:
@@ -278,7 +296,7 @@ def as_points(points, name: str = "points", *, min_points: int = 1, max_ndim: in
             if len(r) > MAX_POINTS:
                 raise ValueError(f"{name} must have at most {MAX_POINTS} coordinates per point; point {i} has {len(r)}.")
             if any(is_row(v) for v in r):
-                raise ValueError(f"{name} must be a sequence of points with numeric coordinates; point {i} is nested deeper: {r!r}.")
+                raise ValueError(f"{name} must be a sequence of points with numeric coordinates; point {i} is nested deeper: {_describe(r)}.")
             dims.append(len(r))
             if len(r) == 0:
                 raise ValueError(f"{name} must have at least one coordinate each; point {i} is empty.")
@@ -410,10 +428,10 @@ def as_count(k, name: str, *, minimum: int = 0, maximum: int | None = None, why:
         raise TypeError(f"{name} must be an integer; got {_describe(k)}.")
     k = int(k)
     if k < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}; got {k}.")
+        raise ValueError(f"{name} must be an integer >= {minimum}; got {_show(k)}.")
     if maximum is not None and k > maximum:
         reason = f" ({why})" if why else ""
-        raise ValueError(f"{name} must be at most {maximum}{reason}; got {k}.")
+        raise ValueError(f"{name} must be at most {maximum}{reason}; got {_show(k)}.")
     return k
 
 
@@ -422,8 +440,13 @@ def as_degree(d, name: str = "degree"):
     return as_count(d, name, minimum=0, maximum=MAX_DEGREE, why=_WHY_DEGREE)
 
 
-def as_order(r, name: str = "r"):
-    """Validate a derivative order: an integer with ``0 <= r <= MAX_ORDER``."""
+def as_order(r, name: str = "r", *, rational: bool = False):
+    """Validate a derivative order: an integer with ``0 <= r <= MAX_ORDER`` (polynomial curves) or
+    ``0 <= r <= MAX_RATIONAL_ORDER`` (rational curves and NURBS, whose derivatives never vanish and
+    need every lower order: r**2 terms)."""
+    if rational:
+        return as_count(r, name, minimum=0, maximum=MAX_RATIONAL_ORDER,
+                        why="a rational derivative of order r needs all lower orders, r**2 exact terms")
     return as_count(r, name, minimum=0, maximum=MAX_ORDER, why=_WHY_ORDER)
 
 
@@ -445,7 +468,7 @@ def as_tolerance(tol, name: str = "tol") -> float:
     except TypeError:
         raise TypeError(f"{name} must be a finite non-negative real number; got {_describe(tol)}.") from None
     except ValueError:
-        raise ValueError(f"{name} must be a finite non-negative real number; got {tol}.") from None
+        raise ValueError(f"{name} must be a finite non-negative real number; got {_describe(tol)}.") from None
     if isinstance(value, sympy.Basic) and not value.is_number:
         raise TypeError(f"{name} must be a finite non-negative real number; got the symbolic value {value}.")
     value = float(value)
@@ -595,6 +618,14 @@ def _extreme(value):
     return best
 
 
+def _has_long_int(value, depth=0) -> bool:
+    if isinstance(value, (int, np.integer, sympy.Integer)) and not isinstance(value, bool):
+        return abs(int(value)).bit_length() > 14_000
+    if depth < 4 and isinstance(value, (list, tuple, np.ndarray)):
+        return any(_has_long_int(v, depth + 1) for v in (value.ravel().tolist() if isinstance(value, np.ndarray) else value))
+    return False
+
+
 def _symbolic_names(bound):
     out = []
     for name, v in bound.items():
@@ -678,14 +709,24 @@ def public(func, *, allow_inf: bool = False, check_result: bool = True):
             raise _overflow_error(func, args, kwargs, "overflowed") from None
         except ZeroDivisionError:
             raise _overflow_error(func, args, kwargs, "divided by zero") from None
+        except ValueError as exc:
+            if "integer string conversion" not in str(exc):
+                raise
+            name = next((n for n, v in _bind(func, args, kwargs).items() if _has_long_int(v)), "an argument")
+            raise ValueError(
+                f"{name} holds an integer too long to print (over 4300 digits); exact numbers may have at most "
+                f"{MAX_EXACT_DIGITS} digits."
+            ) from None
         except TypeError as exc:
             text = str(exc)
-            if "truth value of Relational" in text or "cannot determine truth value" in text or "Invalid comparison" in text:
+            if ("truth value of Relational" in text or "cannot determine truth value" in text
+                    or "Invalid comparison" in text or "Cannot convert symbolic values to floats" in text):
                 found = _symbolic_names(_bind(func, args, kwargs))
                 if found:
                     name, v = found[0]
                     raise TypeError(
-                        f"{name} must hold numbers here ({func.__name__} compares its values); got the symbolic value {v}."
+                        f"{name} must hold numbers here ({func.__name__} compares them or computes in floats); "
+                        f"got the symbolic value {v}."
                     ) from None
             raise
         finally:
@@ -774,3 +815,20 @@ def check_table_fields(table, ints=(), scalars=(), lists_of_dicts=(), dicts=(), 
     for f in dataclasses.fields(table):
         if _non_finite(getattr(table, f.name)):
             raise ValueError(f"{kind}.{f.name} must hold finite numbers only; it holds a NaN or an infinity.")
+
+
+_SQRT_FACTOR_BITS = 256
+
+
+def exact_sqrt(x):
+    """``sympy.sqrt(x)``, except that the square root of a rational with more than 256-bit numerator or
+    denominator is not factored (sympy's factoring of long numbers takes minutes): it stays ``sqrt(p/q)``
+    unless ``p`` and ``q`` are perfect squares."""
+    x = sympy.sympify(x)
+    if isinstance(x, sympy.Rational) and max(abs(x.p).bit_length(), x.q.bit_length()) > _SQRT_FACTOR_BITS and x > 0:
+        rp, ep = sympy.integer_nthroot(x.p, 2)
+        rq, eq = sympy.integer_nthroot(x.q, 2)
+        if ep and eq:
+            return sympy.Rational(rp, rq)
+        return sympy.Pow(x, sympy.S.Half, evaluate=False)
+    return sympy.sqrt(x)

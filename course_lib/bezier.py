@@ -19,9 +19,11 @@ import numpy as np
 import sympy
 
 from ._validate import (
+    exact_sqrt,
     check_table_fields,
     MAX_DEGREE,
     MAX_FLOAT_DEGREE,
+    MAX_POINTS,
     MAX_SUBDIVISION_DEPTH,
     as_bezier_points,
     as_count,
@@ -319,7 +321,7 @@ def bernstein_sum(points, t):
     P = as_bezier_points(points)
     n = P.shape[0] - 1
     if isinstance(t, (list, tuple)) or (isinstance(t, np.ndarray) and t.ndim > 0):
-        ts = as_params(t)
+        ts = as_params(t, "t")
         Pf = to_float(P)
         B = np.stack([bernstein(i, n, ts) for i in range(n + 1)], axis=1)
         return B @ Pf
@@ -465,7 +467,7 @@ def evaluate_on_interval(points, t, t0, t1):
     P = as_bezier_points(points)
     t0, t1 = _interval(t0, t1)
     if isinstance(t, (list, tuple)) or (isinstance(t, np.ndarray) and t.ndim > 0):
-        ts = as_params(t)
+        ts = as_params(t, "t")
         u = (ts - float(t0)) / (float(t1) - float(t0))
         return _evaluate_float(to_float(P) if is_exact_array(P) else P, u)
     t = as_scalar(t)
@@ -705,8 +707,8 @@ def difference_bound(P, Q):
     if not exact:
         return math.sqrt(max(squares))
     if all(sympy.sympify(s).is_number for s in squares):
-        return sympy.sqrt(max(squares))
-    return sympy.sqrt(sympy.Max(*squares))
+        return exact_sqrt(max(squares))
+    return exact_sqrt(sympy.Max(*squares))
 
 
 # ----------------------------------------------------------------------------------------------
@@ -751,7 +753,9 @@ def forward_differences(points, r=1):
     r = as_order(r, "r")
     n = P.shape[0] - 1
     if r > n:
-        raise ValueError(f"r must be at most the degree n = {n} (there are n + 1 - r differences of order r); got r={r}.")
+        raise ValueError(
+            f"r must be at most the degree n = {n} of the points (there are n + 1 - r differences of order r); got r={r}."
+        )
     return _differences(P, r)
 
 
@@ -977,12 +981,12 @@ def endpoint_curvature(points, end=0):
     a2 = _norm2(u)
     if _is_zero(a2, exact):
         raise ValueError(
-            f"endpoint_curvature needs a = |P1 - P0| > 0 (the first leg must not be degenerate); "
+            f"endpoint_curvature needs a = |P1 - P0| > 0 (the first leg of the control points must not be degenerate); "
             f"got P0 = P1 = {fmt(P[0])}."
         )
     c2 = _cross_norm2(u, w)
     if exact:
-        return sympy.Rational(n - 1, n) * sympy.sqrt(c2 / a2**3)
+        return sympy.Rational(n - 1, n) * exact_sqrt(c2 / a2**3)
     return (n - 1) / n * math.sqrt(c2 / a2**3)
 
 
@@ -994,7 +998,10 @@ def _first_two(points, t, what, check):
     exact = is_exact_array(P)
     sq = _norm2(d1)
     if _is_zero(sq, exact):
-        raise ValueError(f"{what} is undefined where the first derivative vanishes; P'(t) = 0 at t={t}.")
+        raise ValueError(
+            f"{what} is undefined where the first derivative vanishes; P'(t) = 0 at t={t} (the control points "
+            "give a singular point there)."
+        )
     return P, d1, d2, sq, exact
 
 
@@ -1043,7 +1050,7 @@ def curvature(points, t):
     """
     P, d1, d2, sq, exact = _first_two(points, t, "curvature", lambda P: _check_planar_or_space(P, "curvature"))
     c2 = _cross_norm2(d1, d2)
-    return _tidy(sympy.sqrt(c2 / sq**3)) if exact else math.sqrt(c2 / sq**3)
+    return _tidy(exact_sqrt(c2 / sq**3)) if exact else math.sqrt(c2 / sq**3)
 
 
 def signed_curvature(points, t):
@@ -1162,7 +1169,7 @@ class Continuity:
 
 
 def _pair(interval, name):
-    if isinstance(interval, (str, bytes)) or not hasattr(interval, "__len__") or len(interval) != 2:
+    if not isinstance(interval, (list, tuple, np.ndarray)) or len(interval) != 2:
         raise TypeError(f"{name} must be a pair (a, b) of numbers; got {interval!r}.")
     return _interval(interval[0], interval[1], (f"{name}[0]", f"{name}[1]"))
 
@@ -1353,7 +1360,7 @@ class PiecewiseBezier:
     """
 
     def __init__(self, pieces, breakpoints):
-        if isinstance(pieces, (str, bytes)) or not hasattr(pieces, "__len__"):
+        if isinstance(pieces, (str, bytes, set, dict)) or not hasattr(pieces, "__len__"):
             raise TypeError(f"pieces must be a sequence of control point sets; got {type(pieces).__name__}.")
         if len(pieces) == 0:
             raise ValueError("pieces must contain at least one piece; got an empty sequence.")
@@ -1364,8 +1371,15 @@ class PiecewiseBezier:
                     f"pieces must all have points of the same dimension; piece 0 has shape {arrays[0].shape} "
                     f"but piece {j} has shape {a.shape}."
                 )
-        if isinstance(breakpoints, (str, bytes)) or not hasattr(breakpoints, "__len__"):
+        if len(pieces) > MAX_POINTS:
+            raise ValueError(f"pieces must be at most {MAX_POINTS} pieces; got {len(pieces)}.")
+        if isinstance(breakpoints, (str, bytes)) or not hasattr(breakpoints, "__len__") or isinstance(breakpoints, (set, dict)):
             raise TypeError(f"breakpoints must be a sequence of numbers; got {type(breakpoints).__name__}.")
+        if len(breakpoints) != len(arrays) + 1:
+            raise ValueError(
+                f"breakpoints must have one more entry than pieces: expected {len(arrays) + 1} for "
+                f"{len(arrays)} pieces, got {len(breakpoints)}."
+            )
         bps = [as_number(b, f"breakpoints[{k}]") for k, b in enumerate(breakpoints)]
         if len(bps) != len(arrays) + 1:
             raise ValueError(

@@ -569,7 +569,10 @@ def clamped_knots(n_points, degree, interior=(), start=0, end=1):
         for i, u in enumerate(inner):
             if u < a or u > b:
                 raise ValueError(f"Interior knots must lie in [start, end] = [{_num(a)}, {_num(b)}]; interior knot {i} is {_num(u)}.")
-    return _check_knots([a] * (d + 1) + inner + [b] * (d + 1), d, n_points)
+    try:
+        return _check_knots([a] * (d + 1) + inner + [b] * (d + 1), d, n_points)
+    except ValueError as exc:
+        raise ValueError(f"start={_num(a)}, end={_num(b)} and interior give no valid knot vector: {exc}") from None
 
 
 def uniform_knots(n_points, degree, start=0, step=1):
@@ -610,7 +613,10 @@ def uniform_knots(n_points, degree, start=0, step=1):
         raise ValueError(f"step must be positive; got {_num(h)}.")
     if not (_is_exact_scalar(a) and _is_exact_scalar(h)):
         a, h = float(a), float(h)
-    return _check_knots([a + i * h for i in range(n_points + d + 1)], d, n_points)
+    try:
+        return _check_knots([a + i * h for i in range(n_points + d + 1)], d, n_points)
+    except ValueError as exc:  # float rounding: start so large that step vanishes beside it
+        raise ValueError(f"start={_num(a)} and step={_num(h)} give no valid knot vector in floats: {exc}") from None
 
 
 # ----------------------------------------------------------------------------------------------

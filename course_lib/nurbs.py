@@ -351,7 +351,13 @@ def evaluate(points, weights, knots, degree, ts):
 def _rational_setup(degree, knots, weights, t):
     d = as_degree(degree)
     w = as_weights(weights, len(as_points(weights, "weights", max_ndim=1)), rule="nonzero")
-    U = _bs._check_knots(knots, d, len(w))
+    U = _bs._check_knots(knots, d)
+    if len(U) != len(w) + d + 1:
+        raise ValueError(
+            f"weights must have one weight per basis function: {len(U) - d - 1} for {len(U)} knots of degree {d} "
+            f"(n + 1 = m - d), got {len(w)}."
+        )
+    U = _bs._check_knots(U, d, len(w))
     t = _bs._check_number(t)
     exact = is_exact_array(w) and is_exact_array(U) and isinstance(t, sympy.Basic)
     if not exact:
@@ -476,7 +482,7 @@ def derivatives(points, weights, knots, degree, t, r=1):
     (array([1, 0], dtype=object), array([0, 1], dtype=object))
     """
     P, w, U, d, exact, (t,) = _setup(points, weights, knots, degree, (t, "t"))
-    r = as_order(r, "r")
+    r = as_order(r, "r", rational=True)
     _bs._span(U, d, t)
     H = _homogeneous(P, w, exact)
     fs, gs = [], []

@@ -462,7 +462,8 @@ def level_polylines(levels, upto=None):
     upto = as_count(upto, "upto")
     if upto > n:
         raise ValueError(f"upto must be at most the number of levels - 1 = {n}; got {upto}.")
-    return [to_float(as_points(levels[r], f"level {r}")) for r in range(1, upto + 1)]
+    out = [to_float(as_points(levels[r], f"levels[{r}]")) for r in range(0, len(levels))]
+    return out[1 : upto + 1]
 
 
 def de_boor_polylines(table, upto=None):
@@ -504,11 +505,11 @@ def de_boor_polylines(table, upto=None):
         upto = d
     upto = as_count(upto, "upto")
     if upto > d:
-        raise ValueError(f"upto must be at most the degree {d}; got {upto}.")
+        raise ValueError(f"upto must be at most the degree {d} of the table; got {upto}.")
     out = []
     for j in range(upto + 1):
         level = pts[j]
-        out.append(to_float(as_points([level[i] for i in sorted(level)], f"level {j}")))
+        out.append(to_float(as_points([level[i] for i in sorted(level)], f"table level {j}")))
     return out
 
 
@@ -662,7 +663,7 @@ def point_on_curve_index(knots, degree, value):
     """
     d = as_degree(degree, "degree")
     U = _bspline.validate_knots(knots, d)
-    r = _bspline.find_span(U, d, value)
+    r = _bspline._span(U, d, _bspline._check_number(value, "value"), "value")
     exact = is_exact_array(U)
     u = as_scalar(value, "value")
     if not exact:
@@ -732,7 +733,7 @@ def view_limits(*arrays, margin=0.12, equal=True, min_span=1.0):
     pts = np.vstack([p for p in pts if len(p)]) if any(len(p) for p in pts) else np.zeros((0, 2))
     pts = pts[np.all(np.isfinite(pts), axis=1)]
     if not len(pts):
-        raise ValueError("view_limits needs at least one finite point; got none.")
+        raise ValueError("view_limits needs at least one finite point in arrays; got none.")
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     spans = np.maximum(hi - lo, min_span)
     if equal:
@@ -920,6 +921,7 @@ def plot_bezier(points, ax=None, *, num=200, interval=(0, 1), polygon=True, hull
     hull = _flag(hull, "hull")
     labels = _flag(labels, "labels")
     _line_kwargs(kwargs)
+    _xy(points)
     ax = _axes(ax)
     _, xy = bezier_samples(points, num, interval)
     ax.plot(xy[:, 0], xy[:, 1], **style("curve", **{"label": "Bézier curve", **kwargs}))
@@ -963,6 +965,8 @@ def plot_casteljau_construction(levels, ax=None, *, upto=None, curve=True):
     if ax is not None:
         _axes_type(ax)
     curve = _flag(curve, "curve")
+    polys = level_polylines(levels, upto)
+    _xy(levels[0], "levels[0]")
     ax = _axes(ax)
     polys = level_polylines(levels, upto)
     if curve:
@@ -1008,6 +1012,7 @@ def plot_rational(points, weights, ax=None, *, num=200, polygon=True, labels=Fal
     polygon = _flag(polygon, "polygon")
     labels = _flag(labels, "labels")
     _line_kwargs(kwargs)
+    _xy(points)
     ax = _axes(ax)
     _, xy = rational_samples(points, weights, num)
     ax.plot(xy[:, 0], xy[:, 1], **style("curve", **{"label": "rational Bézier curve", **kwargs}))
@@ -1221,6 +1226,7 @@ def plot_hodograph(points, ax=None, *, num=200, t=None):
     >>> ax.lines[1].get_xydata().tolist()
     [[3.0, 6.0], [6.0, 3.0], [3.0, -9.0]]
     """
+    _xy(points)
     ax = _axes(ax)
     H = _bezier.hodograph(points)
     _, xy = bezier_samples(H, num)

@@ -35,6 +35,7 @@ import sympy
 from sympy.simplify.radsimp import rad_rationalize
 
 from ._validate import (
+    exact_sqrt,
     WEIGHT_RTOL,
     as_bezier_points,
     as_count,
@@ -174,7 +175,7 @@ def _zeros(size: int, exact: bool):
 def _sign_decided(x, name: str):
     """Raise TypeError when the sign of an exact value cannot be decided (it contains symbols)."""
     if isinstance(x, sympy.Basic) and x.free_symbols:
-        raise TypeError(f"{name} must be numeric to decide its sign; got the symbolic value {x}.")
+        raise TypeError(f"{name} must be numeric to decide its sign (symbolic weights or points); got the symbolic value {x}.")
 
 
 def _require_positive(x, name: str, why: str):
@@ -824,7 +825,7 @@ def rational_derivatives(points, weights, t, r):
     >>> rational_derivatives([[1, 0], [1, 1], [0, 1]], [1, 1, 2], 0, 3)
     [array([1, 0], dtype=object), array([0, 2], dtype=object), array([-4, 0], dtype=object), array([0, -12], dtype=object)]
     """
-    r = as_order(r, "r")
+    r = as_order(r, "r", rational=True)
     P, w, flat = _curve(points, weights)
     t = as_scalar(t, "t")
     exact = _all_exact(P, w, t)
@@ -910,7 +911,7 @@ def rational_derivatives_at(points, weights, ts, r):
            [ -4.,   0.],
            [  0., -12.]])
     """
-    r = as_order(r, "r")
+    r = as_order(r, "r", rational=True)
     D, ts, flat = _float_curve(points, weights, ts)
     n, d = len(D) - 1, D.shape[1] - 1
     hder = np.zeros((r + 1, len(ts), d + 1))
@@ -977,7 +978,7 @@ def _curvature_from(d1, d2, exact, t):
         )
     gram = aa * _dot(d2, d2) - _dot(d1, d2) ** 2
     if exact:
-        return _tidy(sympy.sqrt(gram) / (aa * sympy.sqrt(aa)))
+        return _tidy(exact_sqrt(gram) / (aa * exact_sqrt(aa)))
     return math.sqrt(max(float(gram), 0.0)) / float(aa) ** 1.5
 
 
@@ -1142,7 +1143,7 @@ def endpoint_curvature(points, weights, end=0):
     gram = uu * _dot(v, v) - _dot(u, v) ** 2
     factor = abs(w[0] * w[2]) / w[1] ** 2
     if exact:
-        value = factor * sympy.Rational(n - 1, n) * sympy.sqrt(gram) / (uu * sympy.sqrt(uu))
+        value = factor * sympy.Rational(n - 1, n) * exact_sqrt(gram) / (uu * exact_sqrt(uu))
         return _tidy(value)
     return float(factor) * (n - 1) / n * math.sqrt(max(gram, 0.0)) / uu**1.5
 
@@ -1765,7 +1766,10 @@ def projective_map(points, weights, matrix):
     P, w, M = _to_kind(exact, P, w, M)
     H = _homog(P, w)
     Hm = np.dot(H, M)
-    Q, v = _dehomog(Hm, "image control point")
+    try:
+        Q, v = _dehomog(Hm, "image control point")
+    except ValueError as exc:
+        raise ValueError(f"{exc} (The matrix maps a control point to the zero vector.)") from None
     return _finish(Q, flat), _tidy(v)
 
 
