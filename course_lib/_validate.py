@@ -29,8 +29,10 @@ __all__ = [
     "MAX_POINTS",
     "MAX_SAMPLES",
     "MAX_ORDER",
+    "MAX_SYMBOLIC_DEGREE",
     "MAX_RATIONAL_ORDER",
     "MAX_STEPS",
+    "MAX_CASTEL_STEPS",
     "MAX_SUBDIVISION_DEPTH",
     "MAX_EXACT_DIGITS",
     "WEIGHT_RTOL",
@@ -52,7 +54,10 @@ __all__ = [
     "as_samples",
     "public",
     "guard_module",
+    "check_float_work",
+    "MAX_FLOAT_WORK",
     "exact_sqrt",
+    "times_root",
     "check_table_fields",
     "unify",
     "to_float",
@@ -65,12 +70,14 @@ __all__ = [
 # ----------------------------------------------------------------------------------------------
 
 #: Largest polynomial degree (also: the most control points of one Bezier curve is MAX_DEGREE + 1).
-MAX_DEGREE = 64
+MAX_DEGREE = 48
 _WHY_DEGREE = "exact arithmetic beyond that takes minutes"
 #: Largest degree of a Bezier curve given by float control points (the float evaluators are stable there).
 MAX_FLOAT_DEGREE = 1_000
+#: Largest degree of the symbolic (piecewise polynomial) B-spline basis functions.
+MAX_SYMBOLIC_DEGREE = 8
 #: Most control points (or knots beyond the degree) of a B-spline, or points passed to a point-set helper.
-MAX_POINTS = 10_000
+MAX_POINTS = 1_000
 _WHY_POINTS = "larger sets make the exact path take minutes"
 #: Most parameters of one vectorized evaluation or samples of one plot.
 MAX_SAMPLES = 100_000
@@ -83,8 +90,10 @@ MAX_RATIONAL_ORDER = 32
 #: Most steps of a stepping loop (castel's parameter steps, forward-difference steps).
 MAX_STEPS = 10_000
 _WHY_STEPS = "each step is a full evaluation, so more take minutes in exact arithmetic"
+#: Most parameter steps of bernstein.castel (each step is a product of n matrices).
+MAX_CASTEL_STEPS = 1_000
 #: Deepest repeated subdivision (2**depth control polygons).
-MAX_SUBDIVISION_DEPTH = 12
+MAX_SUBDIVISION_DEPTH = 10
 _WHY_DEPTH = "depth k gives 2**k polygons"
 #: Most decimal digits in the numerator or denominator of one exact number.
 MAX_EXACT_DIGITS = 400  # every float, read exactly, has fewer digits
@@ -832,3 +841,27 @@ def exact_sqrt(x):
             return sympy.Rational(rp, rq)
         return sympy.Pow(x, sympy.S.Half, evaluate=False)
     return sympy.sqrt(x)
+
+
+#: Most elementary float operations of one vectorized evaluation (parameters x cost per parameter).
+MAX_FLOAT_WORK = 20_000_000
+
+
+def check_float_work(count: int, per_item: int, name: str = "ts", what: str = "control point") -> None:
+    """Refuse a vectorized float evaluation of ``count`` parameters costing ``per_item`` each when
+    ``count * per_item > MAX_FLOAT_WORK`` (it would take minutes); the message names the argument."""
+    if count * per_item > MAX_FLOAT_WORK:
+        raise ValueError(
+            f"{name} must hold at most {max(1, MAX_FLOAT_WORK // per_item)} parameters for this curve "
+            f"({per_item} operations per parameter from its {what}s; at most {MAX_FLOAT_WORK} in all, more take "
+            f"minutes); got {count}."
+        )
+
+
+def times_root(k, root):
+    """``k * root`` for a root from :func:`exact_sqrt`; an unfactored root of a long number stays
+    unevaluated (multiplying it out would factor it)."""
+    if isinstance(root, sympy.Pow) and isinstance(root.base, sympy.Rational) and (
+            max(abs(root.base.p).bit_length(), root.base.q.bit_length()) > _SQRT_FACTOR_BITS):
+        return sympy.Mul(k, root, evaluate=False)
+    return k * root

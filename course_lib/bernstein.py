@@ -19,7 +19,7 @@ import numpy as np
 import sympy
 
 from ._validate import (
-    MAX_STEPS,
+    MAX_CASTEL_STEPS,
     as_bezier_points,
     as_count,
     as_degree,
@@ -681,10 +681,10 @@ def castel(points, step=Fraction(1, 20)):
     step = as_number(step, "step")
     if not step > 0 or not step <= 1:
         raise ValueError(f"step must be a number in (0, 1]; got {step}.")
-    if step * MAX_STEPS < 1:
+    if step * MAX_CASTEL_STEPS < 1:
         raise ValueError(
-            f"step must be at least 1/{MAX_STEPS} (at most {MAX_STEPS} steps: each is a full evaluation, so more "
-            f"take minutes in exact arithmetic); got {step}."
+            f"step must be at least 1/{MAX_CASTEL_STEPS} (at most {MAX_CASTEL_STEPS} steps: each is a product of n "
+            f"matrices, so more take minutes in exact arithmetic); got {step}."
         )
     if isinstance(step, float):
         count = int(math.floor(1.0 / step + 1e-10)) + 1

@@ -19,6 +19,8 @@ import numpy as np
 import sympy
 
 from ._validate import (
+    times_root,
+    check_float_work,
     exact_sqrt,
     check_table_fields,
     MAX_DEGREE,
@@ -345,6 +347,7 @@ def _evaluate_float(P: np.ndarray, ts: np.ndarray) -> np.ndarray:
     P2 = P.reshape(-1, 1) if single else P
     n = P2.shape[0] - 1
     N = ts.shape[0]
+    check_float_work(N, (n + 1) * P2.shape[1] * ((n + 1) if n > _MAX_BINOMIAL_DEGREE else 1))
     out = np.empty((N, P2.shape[1]))
     if n > _MAX_BINOMIAL_DEGREE:
         chunk = int(max(16, 4_000_000 // ((n + 1) * P2.shape[1])))
@@ -517,6 +520,10 @@ def subdivide(points, tau):
     [(0, 0), (2, 4), (4, -8)] [(4, -8), (3, -2), (2, 0)]
     """
     P, tau = _points_and_param(points, tau, "tau")
+    return _subdivide(P, tau)
+
+
+def _subdivide(P, tau):
     levels = _levels(P, tau)
     n = P.shape[0] - 1
     left = np.stack([levels[r][0] for r in range(n + 1)])
@@ -561,10 +568,10 @@ def subdivide_repeatedly(points, depth, tau=Fraction(1, 2)):
     """
     P = as_bezier_points(points)
     depth = as_count(depth, "depth", maximum=MAX_SUBDIVISION_DEPTH, why="depth k gives 2**k polygons")
-    as_scalar(tau, "tau")
+    P, tau = unify(P, as_scalar(tau, "tau"))
     polygons = [P]
     for _ in range(depth):
-        polygons = [half for poly in polygons for half in subdivide(poly, tau)]
+        polygons = [half for poly in polygons for half in _subdivide(poly, tau)]
     return polygons
 
 
@@ -609,6 +616,12 @@ def elevate(points, times=1):
             f"points is bounded by {top}; beyond it the computation takes minutes); got {times}."
         )
     exact = is_exact_array(P)
+    if not exact:
+        for _ in range(times):  # float: one vectorized step per degree
+            n = P.shape[0] - 1
+            a = (np.arange(1, n + 1) / (n + 1)).reshape((-1,) + (1,) * (P.ndim - 1))
+            P = np.concatenate([P[:1], P[:-1] * a + P[1:] * (1 - a), P[-1:]])
+        return P
     for _ in range(times):
         n = P.shape[0] - 1
         rows = []
@@ -986,7 +999,7 @@ def endpoint_curvature(points, end=0):
         )
     c2 = _cross_norm2(u, w)
     if exact:
-        return sympy.Rational(n - 1, n) * exact_sqrt(c2 / a2**3)
+        return times_root(sympy.Rational(n - 1, n), exact_sqrt(c2 / a2**3))
     return (n - 1) / n * math.sqrt(c2 / a2**3)
 
 
@@ -1083,6 +1096,8 @@ def signed_curvature(points, t):
     """
     P, d1, d2, sq, exact = _first_two(points, t, "signed_curvature", lambda P: _check_planar(P, "signed_curvature"))
     c = _cross2(d1, d2)
+    if exact and isinstance(sq, sympy.Rational) and max(abs(sq.p).bit_length(), sq.q.bit_length()) > 256:
+        return sympy.Mul(c, sympy.Pow(sq, sympy.Rational(-3, 2), evaluate=False), evaluate=False)  # not factored
     return _tidy(c / sq ** sympy.Rational(3, 2)) if exact else c / sq**1.5
 
 

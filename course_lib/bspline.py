@@ -30,6 +30,8 @@ import numpy as np
 import sympy
 
 from ._validate import (
+    MAX_SYMBOLIC_DEGREE,
+    check_float_work,
     check_table_fields,
     check_table_fields,
     _WHY_POINTS,
@@ -235,6 +237,7 @@ def _basis_funs(U, d, ts, r):
 
 def _evaluate_float(P, U, d, ts):
     """Vectorized evaluation with float arrays P (n+1, ...) and U; ts already checked in the domain."""
+    check_float_work(len(ts), (d + 1) ** 2 + (d + 1) * int(np.prod(P.shape[1:], dtype=np.int64)), "ts", "degree and point")
     last = _last_span(U, d)
     out = np.empty((len(ts),) + P.shape[1:])
     offsets = np.arange(d + 1)
@@ -780,6 +783,11 @@ def basis_piecewise(i, degree, knots, symbol=None):
     7 9 (t - 9)**2/8
     """
     d, U, i, _, exact = _setup_basis(i, degree, knots)
+    if d > MAX_SYMBOLIC_DEGREE:
+        raise ValueError(
+            f"degree must be at most {MAX_SYMBOLIC_DEGREE} for the symbolic pieces (their expansion takes "
+            f"minutes beyond that); got {d}."
+        )
     if not exact:
         raise TypeError("basis_piecewise needs exact knots (ints, Fractions or sympy numbers); convert floats with course_lib.Q.")
     x = sympy.Symbol("t") if symbol is None else symbol
@@ -1293,15 +1301,12 @@ class KnotInsertionTable:
 def _insert_once(P, U, d, t, exact):
     s = _span(U, d, t)
     alphas = {}
-    rows = [P[i] for i in range(s - d + 1)]
-    for i in range(s - d + 1, s + 1):
+    middle = np.empty((d,) + P.shape[1:], dtype=object if exact else float)
+    for k, i in enumerate(range(s - d + 1, s + 1)):
         a = (t - U[i]) / (U[i + d] - U[i])
         alphas[i] = a
-        rows.append(_tidy((1 - a) * P[i - 1] + a * P[i]))
-    rows.extend(P[i - 1] for i in range(s + 1, len(P) + 1))
-    newP = np.empty((len(P) + 1,) + P.shape[1:], dtype=object if exact else float)
-    for k, row in enumerate(rows):
-        newP[k] = row
+        middle[k] = _tidy((1 - a) * P[i - 1] + a * P[i])
+    newP = np.concatenate([P[: s - d + 1], middle, P[s:]]).astype(object if exact else float, copy=False)
     newU = np.concatenate([U[: s + 1], np.array([t], dtype=U.dtype), U[s + 1 :]])
     return s, alphas, newP, newU
 

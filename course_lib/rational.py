@@ -35,6 +35,8 @@ import sympy
 from sympy.simplify.radsimp import rad_rationalize
 
 from ._validate import (
+    times_root,
+    check_float_work,
     exact_sqrt,
     WEIGHT_RTOL,
     as_bezier_points,
@@ -128,9 +130,16 @@ def _simple_algebraic(v) -> bool:
     return sympy.count_ops(v) <= 400
 
 
+def _long_rational(v) -> bool:
+    """A rational whose square root sympy would factor for minutes (see ``exact_sqrt``)."""
+    return isinstance(v, sympy.Rational) and max(abs(v.p).bit_length(), v.q.bit_length()) > 256
+
+
 def _tidy_value(v):
     if not isinstance(v, sympy.Basic) or isinstance(v, sympy.Rational):
         return v
+    if v.is_number and any(_long_rational(a) for a in v.atoms(sympy.Rational)):
+        return v  # simplifying radicals of long numbers factors them: keep the value as computed
     if v.free_symbols:
         # one symbol (typically t): cancel to p/q in lowest terms; several symbols: one fraction
         # without the gcd, which would be slow
@@ -766,6 +775,7 @@ def _float_curve(points, weights, ts):
     P, w, flat = _curve(points, weights)
     ts = as_params(ts, "ts")
     P, w = _to_kind(False, P, w)
+    check_float_work(len(ts), 4 * len(P) * (P.shape[1] + 1))
     return _homog(P, w), ts, flat
 
 
@@ -978,6 +988,8 @@ def _curvature_from(d1, d2, exact, t):
         )
     gram = aa * _dot(d2, d2) - _dot(d1, d2) ** 2
     if exact:
+        if _long_rational(gram) or _long_rational(aa):  # one root, never factored (see exact_sqrt)
+            return exact_sqrt(gram / aa**3)
         return _tidy(exact_sqrt(gram) / (aa * exact_sqrt(aa)))
     return math.sqrt(max(float(gram), 0.0)) / float(aa) ** 1.5
 
@@ -1143,6 +1155,8 @@ def endpoint_curvature(points, weights, end=0):
     gram = uu * _dot(v, v) - _dot(u, v) ** 2
     factor = abs(w[0] * w[2]) / w[1] ** 2
     if exact:
+        if _long_rational(gram) or _long_rational(uu) or _long_rational(factor):
+            return times_root(sympy.Rational(n - 1, n) * factor, exact_sqrt(gram / uu**3))
         value = factor * sympy.Rational(n - 1, n) * exact_sqrt(gram) / (uu * exact_sqrt(uu))
         return _tidy(value)
     return float(factor) * (n - 1) / n * math.sqrt(max(gram, 0.0)) / uu**1.5

@@ -19,6 +19,7 @@ from __future__ import annotations
 import dataclasses
 import inspect
 import math
+import os
 import re
 import signal
 import time
@@ -239,7 +240,7 @@ FUZZED = sorted(name for name, (_, _, kinds) in CASES.items() if kinds)
 
 
 @pytest.mark.parametrize("name", FUZZED)
-@settings(max_examples=12, deadline=None, database=None, suppress_health_check=list(HealthCheck))
+@settings(max_examples=int(os.environ.get("FUZZ_EXAMPLES", "12")), deadline=None, database=None, suppress_health_check=list(HealthCheck))
 @given(data=st.data())
 def test_generated(name, data):
     arg, value = data.draw(malformed_call(name))
