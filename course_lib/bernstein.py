@@ -140,6 +140,10 @@ def bernstein(i, n, t):
     -------
     sympy number, float or numpy.ndarray
 
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError
@@ -193,6 +197,11 @@ def bernstein_basis(n, t):
     numpy.ndarray
         Shape ``(n + 1,)`` for a scalar ``t`` (``dtype=object`` when ``t`` is exact), shape
         ``(N, n + 1)`` float64 for an array.
+
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes); at most ``MAX_SAMPLES =
+    100000`` parameters and ``MAX_FLOAT_WORK = 2e7`` operations in all.
 
     Raises
     ------
@@ -261,6 +270,11 @@ def bernstein_derivative(i, n, t, order=1):
     sympy number, float or numpy.ndarray
         Same kind as :func:`bernstein` returns for this ``t``.
 
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes); ``order <= MAX_ORDER = 1000``
+    (orders above the degree give zero already).
+
     Raises
     ------
     TypeError, ValueError
@@ -320,6 +334,10 @@ def bernstein_to_power_matrix(n):
     numpy.ndarray
         Shape ``(n + 1, n + 1)``, ``dtype=object`` of sympy Integers, upper triangular.
 
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -358,6 +376,10 @@ def power_basis_vector(n, t):
     numpy.ndarray
         Shape ``(n + 1,)`` (``dtype=object`` for exact ``t``), or ``(N, n + 1)`` float64.
 
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -394,6 +416,11 @@ def power_coefficients(points):
     -------
     numpy.ndarray
         Coefficients ``a_0 .. a_n``, same shape as the points (exact for exact input).
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -433,6 +460,11 @@ def power_to_bernstein(coefficients):
     -------
     numpy.ndarray
         Control points ``b_0 .. b_n``, same shape (exact for exact input).
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -481,6 +513,10 @@ def shift_matrix(n):
     numpy.ndarray
         ``dtype=object`` of sympy Integers 0 and 1.
 
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -516,6 +552,10 @@ def casteljau_matrix(n, t):
     -------
     numpy.ndarray
         Shape ``(n + 1, n + 1)``.
+
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -568,6 +608,11 @@ def matrix_form_point(points, t):
     -------
     numpy.ndarray or number
         The point, shape ``(dim,)`` (a number for flat input).
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -623,6 +668,11 @@ def castel_product(points, t):
     numpy.ndarray or number
         The point, shape ``(dim,)`` (a number for flat input).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -663,6 +713,12 @@ def castel(points, step=Fraction(1, 20)):
     -------
     numpy.ndarray
         Shape ``(N, dim)`` (``(N,)`` for flat input), one row per sample.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``step >= 1/MAX_CASTEL_STEPS =
+    1/1000`` (each step is a product of n matrices).
 
     Raises
     ------

@@ -232,6 +232,11 @@ def de_casteljau_levels(points, t):
     list of numpy.ndarray
         ``n + 1`` arrays; level r has shape ``(n + 1 - r, dim)`` (or ``(n + 1 - r,)``).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -271,6 +276,11 @@ def de_casteljau(points, t):
     numpy.ndarray or number
         The point, shape ``(dim,)``; a number for flat input.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -308,6 +318,11 @@ def bernstein_sum(points, t):
     -------
     numpy.ndarray or number
         Shape ``(dim,)`` (a number for flat input), or ``(N, dim)`` / ``(N,)`` for an array.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -396,6 +411,12 @@ def evaluate(points, ts):
     numpy.ndarray
         Shape ``(N, dim)`` float64, or ``(N,)`` for flat input.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); at most ``MAX_SAMPLES = 100000``
+    parameters and ``MAX_FLOAT_WORK = 2e7`` operations in all.
+
     Raises
     ------
     TypeError, ValueError
@@ -453,6 +474,12 @@ def evaluate_on_interval(points, t, t0, t1):
     numpy.ndarray or number
         The point (exact for exact input), or ``(N, dim)`` float64 for an array ``t``.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); at most ``MAX_SAMPLES = 100000``
+    parameters and ``MAX_FLOAT_WORK = 2e7`` operations in all.
+
     Raises
     ------
     TypeError
@@ -505,6 +532,11 @@ def subdivide(points, tau):
     (numpy.ndarray, numpy.ndarray)
         The left and right control points, each with the shape of ``points``.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError
@@ -554,6 +586,12 @@ def subdivide_repeatedly(points, depth, tau=Fraction(1, 2)):
     list of numpy.ndarray
         ``2**depth`` control polygons, left to right.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``depth <= MAX_SUBDIVISION_DEPTH =
+    10`` (depth k gives 2**k polygons).
+
     Raises
     ------
     TypeError, ValueError
@@ -595,6 +633,12 @@ def elevate(points, times=1):
     -------
     numpy.ndarray
         ``n + 1 + times`` control points of the same curve.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``n + times <= 48`` for exact
+    points, ``<= 1000`` for float points.
 
     Raises
     ------
@@ -670,6 +714,11 @@ def difference_curve(P, Q):
     numpy.ndarray
         The control points :math:`D_i`.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -702,6 +751,11 @@ def difference_bound(P, Q):
     Returns
     -------
     sympy number or float
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -751,6 +805,12 @@ def forward_differences(points, r=1):
     numpy.ndarray
         ``n + 1 - r`` differences.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders
+    above the degree give zero already).
+
     Raises
     ------
     TypeError, ValueError
@@ -793,6 +853,12 @@ def derivative_points(points, r=1):
     numpy.ndarray
         ``n + 1 - r`` points (one zero point when r > n).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders
+    above the degree give zero already).
+
     Raises
     ------
     TypeError, ValueError
@@ -825,6 +891,11 @@ def hodograph(points):
     -------
     numpy.ndarray
         n points (one zero point when n = 0).
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -884,6 +955,12 @@ def derivative(points, t, r=1, method="differences-first"):
     numpy.ndarray or number
         The derivative vector (a number for flat input).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders
+    above the degree give zero already).
+
     Raises
     ------
     TypeError
@@ -924,6 +1001,11 @@ def casteljau_tangent(points, t):
     -------
     (p, q, derivative)
         Three points.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -966,6 +1048,11 @@ def endpoint_curvature(points, end=0):
     Returns
     -------
     sympy number or float
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -1048,6 +1135,11 @@ def curvature(points, t):
     -------
     sympy number or float
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -1082,6 +1174,11 @@ def signed_curvature(points, t):
     Returns
     -------
     sympy number or float
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -1127,6 +1224,11 @@ def curvature_vector(points, t):
     -------
     numpy.ndarray
         Shape ``(dim,)``.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -1247,6 +1349,12 @@ def continuity(left, right, left_interval=(0, 1), right_interval=(0, 1), max_ord
     -------
     Continuity
         ``C``, ``G``, the derivatives on both sides and explanatory notes.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``max_order <= MAX_ORDER = 1000``
+    (orders above the degree give zero already).
 
     Raises
     ------
@@ -1515,6 +1623,11 @@ def integrate(coefficients):
     numpy.ndarray
         :math:`q_0..q_{n+1}`.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1555,6 +1668,11 @@ def explicit_area(coefficients):
     -------
     sympy number or float
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1589,6 +1707,11 @@ def explicit_points(ys):
     -------
     numpy.ndarray
         Shape ``(n + 1, 2)``.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------

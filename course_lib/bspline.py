@@ -288,6 +288,11 @@ def validate_knots(knots, degree=None, n_points=None):
     numpy.ndarray
         Shape (m + 1,); ``dtype=object`` of sympy numbers for exact input, float64 otherwise.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError
@@ -322,6 +327,11 @@ def domain(knots, degree):
     -------
     tuple
         ``(t_d, t_{m-d})``.
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -358,6 +368,11 @@ def partition_of_unity_range(knots, degree):
     tuple
         ``(t_d, t_{m-d})``.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -387,6 +402,11 @@ def find_span(knots, degree, t):
     Returns
     -------
     int
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -460,6 +480,11 @@ def continuity_at(knots, degree, value):
     int or float
         ``degree - multiplicity``, or ``math.inf`` when ``value`` is not a knot.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -492,6 +517,11 @@ def is_clamped(knots, degree):
     Returns
     -------
     bool
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -530,6 +560,11 @@ def clamped_knots(n_points, degree, interior=(), start=0, end=1):
     -------
     numpy.ndarray
         Shape (n + d + 2,), exact when every input is exact.
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -595,6 +630,11 @@ def uniform_knots(n_points, degree, start=0, step=1):
     -------
     numpy.ndarray
         Shape (n + d + 2,).
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -684,6 +724,11 @@ def basis(i, degree, knots, t):
     number
         Exact when the knots and ``t`` are exact, float otherwise.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -722,6 +767,11 @@ def basis_all(degree, knots, t):
     -------
     numpy.ndarray
         Shape (m - d,).
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -766,6 +816,10 @@ def basis_piecewise(i, degree, knots, symbol=None):
     -------
     list of ((a, b), sympy.Expr)
         Expanded polynomials with exact coefficients, spans in increasing order.
+
+    Bounds
+    ------
+    ``degree <= MAX_SYMBOLIC_DEGREE = 8`` (the symbolic expansion takes minutes beyond that).
 
     Raises
     ------
@@ -820,6 +874,10 @@ def basis_piecewise_function(i, degree, knots, symbol=None):
     -------
     sympy.Piecewise
 
+    Bounds
+    ------
+    ``degree <= MAX_SYMBOLIC_DEGREE = 8`` (the symbolic expansion takes minutes beyond that).
+
     Raises
     ------
     TypeError, ValueError
@@ -869,6 +927,12 @@ def basis_derivative(i, degree, knots, t, order=1):
     Returns
     -------
     number
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``order <= MAX_ORDER = 1000`` (orders above the degree give zero
+    already).
 
     Raises
     ------
@@ -1002,6 +1066,11 @@ def de_boor_levels(points, knots, degree, t):
     -------
     DeBoorTable
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1046,6 +1115,11 @@ def de_boor(points, knots, degree, t):
     numpy.ndarray or number
         One point (shape (dim,)), or a number for 1-D control values.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1081,6 +1155,12 @@ def evaluate(points, knots, degree, ts):
     -------
     numpy.ndarray
         float64, shape (N, dim), or (N,) for 1-D control values.
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); at most ``MAX_SAMPLES = 100000`` parameters and ``MAX_FLOAT_WORK = 2e7``
+    operations in all.
 
     Raises
     ------
@@ -1158,6 +1238,11 @@ def derivative_points(points, knots, degree, r=1):
         ``(points_r, knots_r, degree_r)``: arrays of shape (n - r + 1, dim) and (m - 2r + 1,),
         and ``d - r``.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders above the degree give zero already).
+
     Raises
     ------
     TypeError, ValueError
@@ -1194,6 +1279,11 @@ def derivative(points, knots, degree, t, r=1):
     Returns
     -------
     numpy.ndarray or number
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders above the degree give zero already).
 
     Raises
     ------
@@ -1236,6 +1326,12 @@ def evaluate_derivative(points, knots, degree, ts, r=1):
     -------
     numpy.ndarray
         float64, shape (N, dim) or (N,).
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders above the degree give zero already);
+    at most ``MAX_SAMPLES = 100000`` parameters and ``MAX_FLOAT_WORK = 2e7`` operations in all.
 
     Raises
     ------
@@ -1352,6 +1448,11 @@ def knot_insertion_table(points, knots, degree, t):
     -------
     KnotInsertionTable
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1389,6 +1490,11 @@ def insert_knot(points, knots, degree, t, times=1):
     -------
     tuple
         ``(new_points, new_knots)`` with n + 1 + times points and m + 1 + times knots.
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -1430,6 +1536,11 @@ def bezier_pieces(points, knots, degree):
     list of ((a, b), numpy.ndarray)
         Each array has shape (d + 1, dim); the segment on [a, b] is the Bézier curve of these points
         in :math:`u = (t - a)/(b - a)`.
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------

@@ -69,6 +69,11 @@ def difference_table(values):
     list of numpy.ndarray
         n + 2 rows.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact values or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones (degree
+    48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -123,6 +128,11 @@ def extend(values, k):
     numpy.ndarray
         k values (exact for exact input).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact values or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones (degree
+    48 / 1000: exact arithmetic beyond that takes minutes); ``k <= MAX_STEPS = 10000``.
+
     Raises
     ------
     TypeError, ValueError
@@ -159,6 +169,11 @@ def extended_table(values, k):
     -------
     list of numpy.ndarray
         n + 2 rows.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact values or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones (degree
+    48 / 1000: exact arithmetic beyond that takes minutes); ``k <= MAX_STEPS = 10000``.
 
     Raises
     ------
@@ -230,6 +245,11 @@ def forward_evaluate(power_coefficients, t0, delta, k):
     numpy.ndarray
         k + 1 values.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact values or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones (degree
+    48 / 1000: exact arithmetic beyond that takes minutes); ``k <= MAX_STEPS = 10000``.
+
     Raises
     ------
     TypeError, ValueError
@@ -276,6 +296,11 @@ def forward_evaluate_bezier(points, t0, delta, k):
     -------
     numpy.ndarray
         k + 1 points (numbers for flat input).
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact values or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones (degree
+    48 / 1000: exact arithmetic beyond that takes minutes); ``k <= MAX_STEPS = 10000``.
 
     Raises
     ------

@@ -229,6 +229,11 @@ def de_boor_levels(points, weights, knots, degree, t):
     -------
     RationalDeBoorTable
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -281,6 +286,11 @@ def de_boor(points, weights, knots, degree, t):
     -------
     numpy.ndarray or number
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -313,6 +323,11 @@ def evaluate(points, weights, knots, degree, ts):
     -------
     numpy.ndarray
         float64, shape (N, dim), or (N,) for 1-D control values.
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -389,6 +404,11 @@ def rational_basis_all(degree, knots, weights, t):
     numpy.ndarray
         Shape (n + 1,).
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -420,6 +440,11 @@ def rational_basis(i, degree, knots, weights, t):
     Returns
     -------
     number
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -469,6 +494,12 @@ def derivatives(points, weights, knots, degree, t, r=1):
     -------
     list
         r + 1 points (or numbers for 1-D control values).
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``r <= MAX_RATIONAL_ORDER = 32`` (order r needs every lower order, r**2
+    exact terms).
 
     Raises
     ------
@@ -520,6 +551,12 @@ def derivative(points, weights, knots, degree, t, r=1):
     Returns
     -------
     numpy.ndarray or number
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``r <= MAX_RATIONAL_ORDER = 32`` (order r needs every lower order, r**2
+    exact terms).
 
     Raises
     ------

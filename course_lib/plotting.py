@@ -217,6 +217,10 @@ def bezier_samples(points, num=200, interval=(0, 1)):
     ts : numpy.ndarray, shape (num,)
     xy : numpy.ndarray, shape (num, dim), float64
 
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
+
     Raises
     ------
     TypeError, ValueError
@@ -249,6 +253,10 @@ def rational_samples(points, weights, num=200, interval=(0, 1)):
     -------
     ts : numpy.ndarray, shape (num,)
     xy : numpy.ndarray, shape (num, dim)
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
 
     Raises
     ------
@@ -284,6 +292,10 @@ def bspline_samples(points, knots, degree, num=200):
     -------
     ts : numpy.ndarray, shape (N,), N >= num
     xy : numpy.ndarray, shape (N, dim)
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
 
     Raises
     ------
@@ -323,6 +335,10 @@ def nurbs_samples(points, weights, knots, degree, num=200):
     -------
     ts : numpy.ndarray, shape (N,)
     xy : numpy.ndarray, shape (N, dim)
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
 
     Raises
     ------
@@ -366,6 +382,10 @@ def basis_samples(degree, knots, num=300):
     -------
     ts : numpy.ndarray, shape (N,)
     values : numpy.ndarray, shape (N, m - d), float64
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
 
     Raises
     ------
@@ -550,6 +570,12 @@ def curvature_comb(points, ts, scale, weights=None):
         The tips of the teeth.
     kappa : numpy.ndarray, shape (N,)
         The signed curvature.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); at most ``MAX_SAMPLES = 100000``
+    parameters and ``MAX_FLOAT_WORK = 2e7`` operations in all.
 
     Raises
     ------
@@ -750,6 +776,10 @@ def nice_step(span, lines=8):
     --------
     >>> nice_step(10), nice_step(3), nice_step(0.7)
     (2.0, 0.5, 0.1)
+
+    Bounds
+    ------
+    ``lines <= MAX_SAMPLES = 100000``.
     """
     span = float(as_number(span, "span"))
     if not span > 0:
@@ -777,6 +807,10 @@ def grid_segments(xlim, ylim, step):
     -------
     numpy.ndarray
         Shape (k, 2, 2): one segment per grid line.
+
+    Bounds
+    ------
+    at most 10000 grid lines.
 
     Raises
     ------
@@ -914,6 +948,10 @@ def plot_bezier(points, ax=None, *, num=200, interval=(0, 1), polygon=True, hull
     >>> ax = plot_bezier([[1, -2], [2, 1], [3, 1], [4, -1]], Figure().add_subplot(), num=3, hull=True)
     >>> ax.lines[0].get_xydata().tolist(), len(ax.patches)
     ([[1.0, -2.0], [2.5, 0.375], [4.0, -1.0]], 1)
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
     """
     if ax is not None:
         _axes_type(ax)
@@ -1006,6 +1044,10 @@ def plot_rational(points, weights, ax=None, *, num=200, polygon=True, labels=Fal
     >>> ax = plot_rational([[1, 0], [1, 1], [0, 1]], [1, 1, 2], Figure().add_subplot(), num=3)
     >>> ax.lines[0].get_xydata().tolist()
     [[1.0, 0.0], [0.6, 0.8], [0.0, 1.0]]
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
     """
     if ax is not None:
         _axes_type(ax)
@@ -1048,6 +1090,10 @@ def plot_bspline(points, knots, degree, ax=None, *, num=200, polygon=True, knot_
     >>> ax = plot_bspline([[0, 0], [6, 12], [12, 12], [16, 4]], [0, 0, 0, 1, 3, 3, 3], 2, Figure().add_subplot())
     >>> ax.lines[1].get_xydata().tolist()
     [[0.0, 0.0], [8.0, 12.0], [16.0, 4.0]]
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
     """
     if ax is not None:
         _axes_type(ax)
@@ -1122,6 +1168,10 @@ def plot_basis(degree, knots, ax=None, *, num=300, total=True, highlight=None):
     -------
     matplotlib.axes.Axes
 
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
+
     Raises
     ------
     TypeError, ValueError
@@ -1184,6 +1234,10 @@ def plot_nurbs(points, weights, knots, degree, ax=None, *, num=200, polygon=True
     >>> ax = plot_nurbs(P, w, U, d, Figure().add_subplot(), unit_circle=True)
     >>> len(ax.lines)
     3
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
     """
     if ax is not None:
         _axes_type(ax)
@@ -1225,6 +1279,10 @@ def plot_hodograph(points, ax=None, *, num=200, t=None):
     >>> ax = plot_hodograph([[0, 0], [1, 2], [3, 3], [4, 0]], Figure().add_subplot(), t=0)
     >>> ax.lines[1].get_xydata().tolist()
     [[3.0, 6.0], [6.0, 3.0], [3.0, -9.0]]
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
     """
     _xy(points)
     ax = _axes(ax)
@@ -1265,6 +1323,10 @@ def plot_curvature_comb(points, ax=None, *, weights=None, num=80, scale=None, cu
     >>> ax = plot_curvature_comb([[-1, 0], [0, 2], [1, 0]], Figure().add_subplot(), num=5, scale=1)
     >>> len(ax.collections[0].get_segments())
     5
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
     """
     from matplotlib.collections import LineCollection
 
@@ -1307,6 +1369,10 @@ def plot_difference_curve(p, q, ax=None, *, num=200):
     Returns
     -------
     matplotlib.axes.Axes
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
 
     Raises
     ------
@@ -1364,6 +1430,10 @@ def plot_knot_insertion(points, knots, degree, t, times=1, ax=None, *, num=200):
     >>> ax = plot_knot_insertion([[0, 0], [6, 12], [12, 12], [16, 4]], [0, 0, 0, 1, 3, 3, 3], 2, 2, 2, Figure().add_subplot())
     >>> ax.lines[-1].get_xydata().tolist()
     [[12.0, 10.0]]
+
+    Bounds
+    ------
+    ``num <= MAX_SAMPLES = 100000``.
     """
     ax = _axes(ax)
     newP, newU = _bspline.insert_knot(points, knots, degree, t, times)

@@ -340,6 +340,11 @@ def homogeneous(points, weights):
     numpy.ndarray, shape (n + 1, dim + 1)
         The homogeneous points, one per row.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError
@@ -374,6 +379,11 @@ def project(hpoints):
     Returns
     -------
     numpy.ndarray, shape (m, dim)
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -441,6 +451,11 @@ def rational_de_casteljau(points, weights, t, method="homogeneous"):
     Returns
     -------
     numpy.ndarray, shape (dim,), or a number for 1-D (flat) control points
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -531,6 +546,11 @@ def rational_de_casteljau_levels(points, weights, t, method="homogeneous"):
     weight_levels : list of n + 1 numpy.ndarray
         ``weight_levels[r]`` has shape (n + 1 - r,).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -618,6 +638,11 @@ def rational_subdivide(points, weights, tau):
     (left_points, left_weights), (right_points, right_weights)
         Arrays of shapes (n + 1, dim) (or (n + 1,)) and (n + 1,).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -670,6 +695,11 @@ def rational_elevate(points, weights):
     -------
     (points, weights)
         Shapes (n + 2, dim) (or (n + 2,)) and (n + 2,).
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -740,6 +770,12 @@ def rational_evaluate(points, weights, ts):
     Returns
     -------
     numpy.ndarray, shape (N, dim), or (N,) for flat control points
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); at most ``MAX_SAMPLES = 100000``
+    parameters and ``MAX_FLOAT_WORK = 2e7`` operations in all.
 
     Raises
     ------
@@ -820,6 +856,12 @@ def rational_derivatives(points, weights, t, r):
     -------
     list of r + 1 numpy.ndarray of shape (dim,) (numbers for flat control points)
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_RATIONAL_ORDER = 32``
+    (order r needs every lower order, r**2 exact terms).
+
     Raises
     ------
     ValueError
@@ -899,6 +941,13 @@ def rational_derivatives_at(points, weights, ts, r):
     numpy.ndarray, shape (r + 1, N, dim), or (r + 1, N) for flat control points
         Entry ``[k, m]`` is :math:`B^{(k)}(t_m)`.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_RATIONAL_ORDER = 32``
+    (order r needs every lower order, r**2 exact terms); at most ``MAX_SAMPLES = 100000`` parameters and
+    ``MAX_FLOAT_WORK = 2e7`` operations in all.
+
     Raises
     ------
     ValueError
@@ -962,6 +1011,12 @@ def rational_derivative(points, weights, t, r=1):
     -------
     numpy.ndarray, shape (dim,), or a number for flat control points
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_RATIONAL_ORDER = 32``
+    (order r needs every lower order, r**2 exact terms).
+
     Raises
     ------
     ValueError
@@ -1012,6 +1067,11 @@ def rational_curvature(points, weights, t):
     -------
     number
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -1055,6 +1115,11 @@ def endpoint_tangent(points, weights, end=0):
     Returns
     -------
     numpy.ndarray, shape (dim,), or a number for flat control points
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -1111,6 +1176,11 @@ def endpoint_curvature(points, weights, end=0):
     Returns
     -------
     number
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -1186,6 +1256,11 @@ def reparametrize(weights, b):
     Returns
     -------
     numpy.ndarray, shape (n + 1,)
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -1685,6 +1760,11 @@ def is_circular_arc(points, weights, rtol=1e-9):
     -------
     bool
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -1749,6 +1829,11 @@ def projective_map(points, weights, matrix):
     -------
     (points, weights)
         Shapes (n + 1, dim) (or (n + 1,)) and (n + 1,).
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
