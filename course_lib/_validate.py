@@ -154,6 +154,8 @@ def _check_scalar(x, name: str, where: str = ""):
     loc = f" at index {where}" if where else ""
     if isinstance(x, (bool, np.bool_)):
         raise TypeError(f"{name} must contain real numbers, not booleans; got {x!r}{loc}.")
+    if isinstance(x, sympy.Basic) and x.has(*_NON_FINITE):
+        raise ValueError(f"{name} must be finite real numbers; got {x}{loc}.")
     if _is_exact_number(x):
         value = _to_exact(x)
         if value.has(*_NON_FINITE):
@@ -398,12 +400,12 @@ def as_weights(weights, n_points: int, name: str = "weights", *, rule: str = "po
             if rule == "positive" and not v > cut:
                 raise ValueError(
                     f"{name} must all be positive for this algorithm (a float weight counts as 0 when "
-                    f"|w_i| <= {WEIGHT_RTOL:g} * max |w_j|); weight {i} is {v!r}."
+                    f"|w_i| <= {WEIGHT_RTOL:g} * max |w_j|); weight {i} is {float(v)!r}."
                 )
             if rule == "nonzero" and abs(v) <= cut:
                 raise ValueError(
                     f"{name} must be non-zero for this algorithm (a float weight counts as 0 when "
-                    f"|w_i| <= {WEIGHT_RTOL:g} * max |w_j|); weight {i} is {v!r}."
+                    f"|w_i| <= {WEIGHT_RTOL:g} * max |w_j|); weight {i} is {float(v)!r}."
                 )
         if rule == "any" and scale <= 1e-300:
             raise ValueError(f"{name} must not all be zero (the curve would be undefined); got {list(w)}.")

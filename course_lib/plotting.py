@@ -748,7 +748,10 @@ def view_limits(*arrays, margin=0.12, equal=True, min_span=1.0):
     pts = []
     for k, a in enumerate(arrays):
         try:
-            A = _float_array(a)
+            raw = np.asarray(a)
+            if raw.dtype.kind not in "fiuO":
+                raise TypeError
+            A = _float_array(raw)
         except (TypeError, ValueError):
             raise TypeError(f"arrays[{k}] must be an array of 2-D points; got {type(a).__name__}.") from None
         if A.dtype.kind not in "fiu" or (A.size % 2):

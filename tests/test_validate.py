@@ -123,3 +123,63 @@ def test_unify_and_to_float():
     assert floats[0].dtype == float and floats[1] == 0.5
     with pytest.raises(TypeError, match="symbolic"):
         to_float(np.array([sympy.Symbol("x")], dtype=object))
+
+
+# ------------------------------------------------------------------------------------------------
+# the shared rule set (issue 20)
+# ------------------------------------------------------------------------------------------------
+
+from course_lib import _validate as V  # noqa: E402
+
+
+@pytest.mark.parametrize("bad", [sympy.nan, sympy.zoo, sympy.oo, -sympy.oo, float("nan"), np.float32("inf")])
+def test_every_kind_of_nan_and_infinity_is_refused(bad):
+    with pytest.raises(ValueError, match=r"^t must be finite"):
+        V.as_scalar(bad, "t")
+
+
+def test_sympy_nan_inside_an_expression_is_refused():
+    with pytest.raises(ValueError, match="finite"):
+        V.as_points([[sympy.Symbol("a") + sympy.nan, 0]], "points")
+
+
+def test_sizes_have_a_named_bound():
+    with pytest.raises(ValueError, match=rf"degree must be at most {V.MAX_DEGREE} \(exact arithmetic"):
+        V.as_degree(10**6)
+    with pytest.raises(TypeError, match="r must be an integer"):
+        V.as_order(None)
+    assert V.as_order(V.MAX_ORDER) == V.MAX_ORDER
+
+
+def test_tolerances_are_finite_and_non_negative():
+    assert V.as_tolerance(0) == 0.0 and V.as_tolerance(sympy.Rational(1, 2)) == 0.5
+    for bad, exc in (("abc", TypeError), (None, TypeError), (True, TypeError), (-1, ValueError), (float("nan"), ValueError)):
+        with pytest.raises(exc, match="tol must be a finite non-negative real number"):
+            V.as_tolerance(bad)
+
+
+def test_options_come_from_a_listed_set():
+    assert V.as_option("a", "kind", ("a", "b")) == "a"
+    with pytest.raises(ValueError, match=r"kind must be one of 'a', 'b'; got 'c'"):
+        V.as_option("c", "kind", ("a", "b"))
+    with pytest.raises(TypeError, match="kind must be a string"):
+        V.as_option(1, "kind", ("a", "b"))
+
+
+def test_knots_repeat_at_most_degree_plus_one_times():
+    with pytest.raises(ValueError, match=r"at most degree \+ 1 = 3 times; the knot 1 appears 4 times"):
+        V.as_knots([0, 0, 0, 1, 1, 1, 1, 2, 2, 2], degree=2)
+
+
+def test_near_zero_float_weights_count_as_zero():
+    with pytest.raises(ValueError, match="weight 1 is 1e-320"):
+        V.as_weights([1.0, 1e-320, 1.0], 3, rule="nonzero")
+    with pytest.raises(ValueError, match="must not all be zero"):
+        V.as_weights([0, 0, 0], 3, rule="any")
+
+
+def test_the_guard_names_the_argument_of_an_overflow():
+    from course_lib import bernstein
+
+    with pytest.raises(ValueError, match="t holds 1e\\+200"):
+        bernstein.power_basis_vector(3, 1e200)
