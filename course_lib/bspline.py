@@ -678,7 +678,8 @@ def _setup_basis(i, degree, knots, t=_MISSING):
         i = as_count(i, "i", minimum=0)
         if i > m - d - 1:
             raise ValueError(
-                f"i must be the index of a basis function, 0 <= i <= m - d - 1 = {m - d - 1}; got {i}."
+                f"i must be the index of a basis function of degree {d} on {m + 1} knots, "
+                f"0 <= i <= m - d - 1 = {m - d - 1}; got {i}."
             )
     exact = is_exact_array(U)
     if t is _MISSING:

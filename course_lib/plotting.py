@@ -172,6 +172,13 @@ def _num(num, minimum=2):
     return as_samples(num, "num", minimum=minimum)
 
 
+def _check_grid(ts, name):
+    if len(ts) > MAX_SAMPLES:
+        raise ValueError(
+            f"{name} plus the knots inside the domain must give at most {MAX_SAMPLES} samples; got {len(ts)}."
+        )
+
+
 def _flag(value, name):
     if not isinstance(value, (bool, np.bool_)):
         raise TypeError(f"{name} must be True or False; got {value!r} ({type(value).__name__}).")
@@ -314,6 +321,7 @@ def bspline_samples(points, knots, degree, num=200):
     ts = np.linspace(a, b, _num(num))
     inner = [float(k) for k in to_float(_bspline.validate_knots(knots)) if a < float(k) < b]
     ts = np.unique(np.concatenate([ts, inner]))
+    _check_grid(ts, "num")
     return ts, _bspline.evaluate(points, knots, degree, ts)
 
 
@@ -355,6 +363,7 @@ def nurbs_samples(points, weights, knots, degree, num=200):
     ts = np.linspace(a, b, _num(num))
     inner = [float(k) for k in to_float(_bspline.validate_knots(knots)) if a < float(k) < b]
     ts = np.unique(np.concatenate([ts, inner]))
+    _check_grid(ts, "num")
     return ts, _nurbs.evaluate(points, weights, knots, degree, ts)
 
 
@@ -404,6 +413,7 @@ def basis_samples(degree, knots, num=300):
     if count < 1:
         raise ValueError(f"Degree {d} needs at least degree + 2 = {d + 2} knots for one basis function; got {len(U)} knots.")
     ts = np.unique(np.concatenate([np.linspace(U[0], U[-1], _num(num)), U]))
+    _check_grid(ts, "num")
     padded = np.concatenate([np.full(d, U[0]), U, np.full(d, U[-1])])
     try:
         values = _bspline.evaluate(np.eye(len(padded) - d - 1), padded, d, ts)[:, d : d + count]
@@ -1104,6 +1114,7 @@ def plot_bspline(points, knots, degree, ax=None, *, num=200, polygon=True, knot_
     knot_points = _flag(knot_points, "knot_points")
     labels = _flag(labels, "labels")
     _line_kwargs(kwargs)
+    _xy(points, "points")
     ax = _axes(ax)
     _, xy = bspline_samples(points, knots, degree, num)
     ax.plot(xy[:, 0], xy[:, 1], **style("curve", **{"label": "B-spline curve", **kwargs}))
@@ -1247,6 +1258,7 @@ def plot_nurbs(points, weights, knots, degree, ax=None, *, num=200, polygon=True
     polygon = _flag(polygon, "polygon")
     unit_circle = _flag(unit_circle, "unit_circle")
     _line_kwargs(kwargs)
+    _xy(points, "points")
     ax = _axes(ax)
     if unit_circle:
         phi = np.linspace(0, 2 * np.pi, 361)
@@ -1391,6 +1403,8 @@ def plot_difference_curve(p, q, ax=None, *, num=200):
     """
     from matplotlib.patches import Circle
 
+    _xy(p, "p")
+    _xy(q, "q")
     ax = _axes(ax)
     D = _bezier.difference_curve(p, q)
     bound = float(_bezier.difference_bound(p, q))
@@ -1438,6 +1452,7 @@ def plot_knot_insertion(points, knots, degree, t, times=1, ax=None, *, num=200):
     ------
     ``num <= MAX_SAMPLES = 100000``.
     """
+    _xy(points, "points")
     ax = _axes(ax)
     newP, newU = _bspline.insert_knot(points, knots, degree, t, times)
     plot_bspline(points, knots, degree, ax, num=num, knot_points=False)
