@@ -1193,9 +1193,15 @@ def signed_curvature(points, t):
     """
     P, d1, d2, sq, exact = _first_two(points, t, "signed_curvature", lambda P: _check_planar(P, "signed_curvature"))
     c = _cross2(d1, d2)
-    if exact and isinstance(sq, sympy.Rational) and max(abs(sq.p).bit_length(), sq.q.bit_length()) > 256:
-        return sympy.Mul(c, sympy.Pow(sq, sympy.Rational(-3, 2), evaluate=False), evaluate=False)  # not factored
-    return _tidy(c / sq ** sympy.Rational(3, 2)) if exact else c / sq**1.5
+    if not exact:
+        return c / sq**1.5
+    unevaluated = sympy.Mul(c, sympy.Pow(sq, sympy.Rational(-3, 2), evaluate=False), evaluate=False)
+    if isinstance(sq, sympy.Rational) and max(abs(sq.p).bit_length(), sq.q.bit_length()) > 256:
+        return unevaluated  # not factored (see exact_sqrt)
+    try:
+        return _tidy(c / sq ** sympy.Rational(3, 2))
+    except ValueError:  # sympy's factoring of some long integers fails; keep the power as it stands
+        return unevaluated
 
 
 def _curvature_vector(d1, d2):

@@ -416,7 +416,11 @@ def basis_samples(degree, knots, num=300):
     _check_grid(ts, "num")
     padded = np.concatenate([np.full(d, U[0]), U, np.full(d, U[-1])])
     try:
-        values = _bspline.evaluate(np.eye(len(padded) - d - 1), padded, d, ts)[:, d : d + count]
+        # the padded vector repeats its end knots 2d + 1 times, which a curve's knots may not: evaluate
+        # it with the internal routine (its knots and parameters are built here, already valid)
+        if not padded[d] < padded[len(padded) - 1 - d]:
+            raise ValueError("empty padded domain")
+        values = _bspline._evaluate_float(np.eye(len(padded) - d - 1), padded.astype(float), d, ts)[:, d : d + count]
         # At the knots themselves the conventions can differ (the padded spline takes the left limit at
         # t_m, basis_all at the end t_{m-d} of the domain): take those rows from basis_all.
         for k in np.nonzero(np.isin(ts, U))[0]:
