@@ -18,7 +18,20 @@ from fractions import Fraction
 import numpy as np
 import sympy
 
-from ._validate import as_count, as_degree, as_params, as_points, as_scalar, to_float, unify
+from ._validate import (
+    MAX_CASTEL_STEPS,
+    as_bezier_points,
+    as_count,
+    as_degree,
+    as_number,
+    as_order,
+    as_params,
+    as_points,
+    as_scalar,
+    guard_module,
+    to_float,
+    unify,
+)
 
 __all__ = [
     "bernstein",
@@ -127,6 +140,10 @@ def bernstein(i, n, t):
     -------
     sympy number, float or numpy.ndarray
 
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError
@@ -180,6 +197,11 @@ def bernstein_basis(n, t):
     numpy.ndarray
         Shape ``(n + 1,)`` for a scalar ``t`` (``dtype=object`` when ``t`` is exact), shape
         ``(N, n + 1)`` float64 for an array.
+
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes); at most ``MAX_SAMPLES =
+    100000`` parameters and ``MAX_FLOAT_WORK = 2e7`` operations in all.
 
     Raises
     ------
@@ -248,6 +270,11 @@ def bernstein_derivative(i, n, t, order=1):
     sympy number, float or numpy.ndarray
         Same kind as :func:`bernstein` returns for this ``t``.
 
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes); ``order <= MAX_ORDER = 1000``
+    (orders above the degree give zero already).
+
     Raises
     ------
     TypeError, ValueError
@@ -263,7 +290,7 @@ def bernstein_derivative(i, n, t, order=1):
     """
     n = as_degree(n, "n")
     i = _as_index(i, "i")
-    order = as_count(order, "order")
+    order = as_order(order, "order")
     kind, t = _param(t)
     if order > n or not 0 <= i <= n:
         if kind == "array":
@@ -307,6 +334,10 @@ def bernstein_to_power_matrix(n):
     numpy.ndarray
         Shape ``(n + 1, n + 1)``, ``dtype=object`` of sympy Integers, upper triangular.
 
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -345,6 +376,10 @@ def power_basis_vector(n, t):
     numpy.ndarray
         Shape ``(n + 1,)`` (``dtype=object`` for exact ``t``), or ``(N, n + 1)`` float64.
 
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -382,6 +417,11 @@ def power_coefficients(points):
     numpy.ndarray
         Coefficients ``a_0 .. a_n``, same shape as the points (exact for exact input).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -397,7 +437,7 @@ def power_coefficients(points):
            [0, -9],
            [0, 1]], dtype=object)
     """
-    P = as_points(points)
+    P = as_bezier_points(points)
     n = P.shape[0] - 1
     M = bernstein_to_power_matrix(n)
     if P.dtype != object:
@@ -421,6 +461,11 @@ def power_to_bernstein(coefficients):
     numpy.ndarray
         Control points ``b_0 .. b_n``, same shape (exact for exact input).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -433,7 +478,7 @@ def power_to_bernstein(coefficients):
     >>> power_to_bernstein([0, 1])             # t = 0 B_0^1 + 1 B_1^1
     array([0, 1], dtype=object)
     """
-    A = as_points(coefficients, "coefficients")
+    A = as_bezier_points(coefficients, "coefficients")
     n = A.shape[0] - 1
     rows = []
     for i in range(n + 1):
@@ -467,6 +512,10 @@ def shift_matrix(n):
     -------
     numpy.ndarray
         ``dtype=object`` of sympy Integers 0 and 1.
+
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -504,6 +553,10 @@ def casteljau_matrix(n, t):
     numpy.ndarray
         Shape ``(n + 1, n + 1)``.
 
+    Bounds
+    ------
+    ``n <= MAX_DEGREE = 48`` (exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -528,7 +581,7 @@ def casteljau_matrix(n, t):
 
 def _columns(points, t):
     """Validated points as the matrix P with one column per point, and the parameter, unified."""
-    P = as_points(points)
+    P = as_bezier_points(points)
     t = as_scalar(t)
     P, t = unify(P, t)
     single = P.ndim == 1
@@ -555,6 +608,11 @@ def matrix_form_point(points, t):
     -------
     numpy.ndarray or number
         The point, shape ``(dim,)`` (a number for flat input).
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -610,6 +668,11 @@ def castel_product(points, t):
     numpy.ndarray or number
         The point, shape ``(dim,)`` (a number for flat input).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -651,6 +714,12 @@ def castel(points, step=Fraction(1, 20)):
     numpy.ndarray
         Shape ``(N, dim)`` (``(N,)`` for flat input), one row per sample.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``step >= 1/MAX_CASTEL_STEPS =
+    1/1000`` (each step is a product of n matrices).
+
     Raises
     ------
     TypeError, ValueError
@@ -664,10 +733,15 @@ def castel(points, step=Fraction(1, 20)):
     >>> castel([[1, 0], [0, 2], [3, 3], [2, 0]]).shape
     (21, 2)
     """
-    P = as_points(points)
-    step = as_scalar(step, "step")
+    P = as_bezier_points(points)
+    step = as_number(step, "step")
     if not step > 0 or not step <= 1:
         raise ValueError(f"step must be a number in (0, 1]; got {step}.")
+    if step * MAX_CASTEL_STEPS < 1:
+        raise ValueError(
+            f"step must be at least 1/{MAX_CASTEL_STEPS} (at most {MAX_CASTEL_STEPS} steps: each is a product of n "
+            f"matrices, so more take minutes in exact arithmetic); got {step}."
+        )
     if isinstance(step, float):
         count = int(math.floor(1.0 / step + 1e-10)) + 1
     else:
@@ -679,3 +753,6 @@ def castel(points, step=Fraction(1, 20)):
     if exact:
         return _object_array([v for r in rows for v in r], (count, P.shape[1]))
     return np.array(rows, dtype=float)
+
+
+guard_module(globals(), __all__)

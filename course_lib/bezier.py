@@ -18,7 +18,29 @@ from fractions import Fraction
 import numpy as np
 import sympy
 
-from ._validate import as_count, as_params, as_points, as_scalar, is_exact_array, to_float, unify
+from ._validate import (
+    times_root,
+    check_float_work,
+    exact_sqrt,
+    check_table_fields,
+    MAX_DEGREE,
+    MAX_FLOAT_DEGREE,
+    MAX_POINTS,
+    MAX_SUBDIVISION_DEPTH,
+    as_bezier_points,
+    as_count,
+    as_number,
+    as_option,
+    as_order,
+    as_params,
+    as_points,
+    as_scalar,
+    as_tolerance,
+    guard_module,
+    is_exact_array,
+    to_float,
+    unify,
+)
 from .bernstein import _basis_rows, _binomials, _exact_zeros, _object_array, bernstein
 from .display import fmt
 
@@ -66,7 +88,7 @@ _MAX_BINOMIAL_DEGREE = 500  # above this the vectorized path falls back to de Ca
 
 
 def _points_and_param(points, t, name="t", *, min_points=1):
-    P = as_points(points, min_points=min_points)
+    P = as_bezier_points(points, min_points=min_points)
     t = as_scalar(t, name)
     return unify(P, t)
 
@@ -210,6 +232,11 @@ def de_casteljau_levels(points, t):
     list of numpy.ndarray
         ``n + 1`` arrays; level r has shape ``(n + 1 - r, dim)`` (or ``(n + 1 - r,)``).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -249,6 +276,11 @@ def de_casteljau(points, t):
     numpy.ndarray or number
         The point, shape ``(dim,)``; a number for flat input.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -287,6 +319,11 @@ def bernstein_sum(points, t):
     numpy.ndarray or number
         Shape ``(dim,)`` (a number for flat input), or ``(N, dim)`` / ``(N,)`` for an array.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -298,10 +335,10 @@ def bernstein_sum(points, t):
     >>> bernstein_sum([[1, -2], [2, 1], [3, 1], [4, -1]], Fraction(1, 2))
     array([5/2, 3/8], dtype=object)
     """
-    P = as_points(points)
+    P = as_bezier_points(points)
     n = P.shape[0] - 1
     if isinstance(t, (list, tuple)) or (isinstance(t, np.ndarray) and t.ndim > 0):
-        ts = as_params(t)
+        ts = as_params(t, "t")
         Pf = to_float(P)
         B = np.stack([bernstein(i, n, ts) for i in range(n + 1)], axis=1)
         return B @ Pf
@@ -325,6 +362,7 @@ def _evaluate_float(P: np.ndarray, ts: np.ndarray) -> np.ndarray:
     P2 = P.reshape(-1, 1) if single else P
     n = P2.shape[0] - 1
     N = ts.shape[0]
+    check_float_work(N, (n + 1) * P2.shape[1] * ((n + 1) if n > _MAX_BINOMIAL_DEGREE else 1))
     out = np.empty((N, P2.shape[1]))
     if n > _MAX_BINOMIAL_DEGREE:
         chunk = int(max(16, 4_000_000 // ((n + 1) * P2.shape[1])))
@@ -373,6 +411,12 @@ def evaluate(points, ts):
     numpy.ndarray
         Shape ``(N, dim)`` float64, or ``(N,)`` for flat input.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); at most ``MAX_SAMPLES = 100000``
+    parameters and ``MAX_FLOAT_WORK = 2e7`` operations in all.
+
     Raises
     ------
     TypeError, ValueError
@@ -387,15 +431,15 @@ def evaluate(points, ts):
     >>> evaluate([0, 0, 1], [2.0, -1.0])
     array([4., 1.])
     """
-    P = as_points(points)
+    P = as_bezier_points(points)
     ts = as_params(ts)
     Pf = to_float(P) if is_exact_array(P) else P
     return _evaluate_float(Pf, ts)
 
 
 def _interval(t0, t1, names=("t0", "t1")):
-    a = as_scalar(t0, names[0])
-    b = as_scalar(t1, names[1])
+    a = as_number(t0, names[0])
+    b = as_number(t1, names[1])
     try:
         ok = bool(a < b)
     except TypeError:
@@ -430,6 +474,12 @@ def evaluate_on_interval(points, t, t0, t1):
     numpy.ndarray or number
         The point (exact for exact input), or ``(N, dim)`` float64 for an array ``t``.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); at most ``MAX_SAMPLES = 100000``
+    parameters and ``MAX_FLOAT_WORK = 2e7`` operations in all.
+
     Raises
     ------
     TypeError
@@ -444,10 +494,10 @@ def evaluate_on_interval(points, t, t0, t1):
     >>> evaluate_on_interval([[0, 0], [2, 4], [4, 0]], 6, 2, 6)
     array([4, 0], dtype=object)
     """
-    P = as_points(points)
+    P = as_bezier_points(points)
     t0, t1 = _interval(t0, t1)
     if isinstance(t, (list, tuple)) or (isinstance(t, np.ndarray) and t.ndim > 0):
-        ts = as_params(t)
+        ts = as_params(t, "t")
         u = (ts - float(t0)) / (float(t1) - float(t0))
         return _evaluate_float(to_float(P) if is_exact_array(P) else P, u)
     t = as_scalar(t)
@@ -482,6 +532,11 @@ def subdivide(points, tau):
     (numpy.ndarray, numpy.ndarray)
         The left and right control points, each with the shape of ``points``.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError
@@ -497,6 +552,10 @@ def subdivide(points, tau):
     [(0, 0), (2, 4), (4, -8)] [(4, -8), (3, -2), (2, 0)]
     """
     P, tau = _points_and_param(points, tau, "tau")
+    return _subdivide(P, tau)
+
+
+def _subdivide(P, tau):
     levels = _levels(P, tau)
     n = P.shape[0] - 1
     left = np.stack([levels[r][0] for r in range(n + 1)])
@@ -527,6 +586,12 @@ def subdivide_repeatedly(points, depth, tau=Fraction(1, 2)):
     list of numpy.ndarray
         ``2**depth`` control polygons, left to right.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``depth <= MAX_SUBDIVISION_DEPTH =
+    10`` (depth k gives 2**k polygons).
+
     Raises
     ------
     TypeError, ValueError
@@ -539,12 +604,12 @@ def subdivide_repeatedly(points, depth, tau=Fraction(1, 2)):
     [(0, 0), (1/2, 1), (1, 1)]
     [(1, 1), (3/2, 1), (2, 0)]
     """
-    P = as_points(points)
-    depth = as_count(depth, "depth")
-    as_scalar(tau, "tau")
+    P = as_bezier_points(points)
+    depth = as_count(depth, "depth", maximum=MAX_SUBDIVISION_DEPTH, why="depth k gives 2**k polygons")
+    P, tau = unify(P, as_scalar(tau, "tau"))
     polygons = [P]
     for _ in range(depth):
-        polygons = [half for poly in polygons for half in subdivide(poly, tau)]
+        polygons = [half for poly in polygons for half in _subdivide(poly, tau)]
     return polygons
 
 
@@ -569,6 +634,12 @@ def elevate(points, times=1):
     numpy.ndarray
         ``n + 1 + times`` control points of the same curve.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``n + times <= 48`` for exact
+    points, ``<= 1000`` for float points.
+
     Raises
     ------
     TypeError, ValueError
@@ -580,9 +651,21 @@ def elevate(points, times=1):
     >>> print(fmt(elevate([[0, 0], [4, 4], [8, 0], [12, 4]])))
     [(0, 0), (3, 3), (6, 2), (9, 1), (12, 4)]
     """
-    P = as_points(points)
+    P = as_bezier_points(points)
     times = as_count(times, "times")
+    top = MAX_DEGREE if is_exact_array(P) else MAX_FLOAT_DEGREE
+    if P.shape[0] - 1 + times > top:
+        raise ValueError(
+            f"times must be at most {top} - n = {top - P.shape[0] + 1} (the degree of {'exact' if top == MAX_DEGREE else 'float'} "
+            f"points is bounded by {top}; beyond it the computation takes minutes); got {times}."
+        )
     exact = is_exact_array(P)
+    if not exact:
+        for _ in range(times):  # float: one vectorized step per degree
+            n = P.shape[0] - 1
+            a = (np.arange(1, n + 1) / (n + 1)).reshape((-1,) + (1,) * (P.ndim - 1))
+            P = np.concatenate([P[:1], P[:-1] * a + P[1:] * (1 - a), P[-1:]])
+        return P
     for _ in range(times):
         n = P.shape[0] - 1
         rows = []
@@ -599,8 +682,8 @@ def elevate(points, times=1):
 
 
 def _same_degree(P, Q, names=("P", "Q")):
-    P = as_points(P, names[0])
-    Q = as_points(Q, names[1])
+    P = as_bezier_points(P, names[0])
+    Q = as_bezier_points(Q, names[1])
     if P.shape[0] != Q.shape[0]:
         low, high = (names[1], names[0]) if Q.shape[0] < P.shape[0] else (names[0], names[1])
         k = abs(P.shape[0] - Q.shape[0])
@@ -630,6 +713,11 @@ def difference_curve(P, Q):
     -------
     numpy.ndarray
         The control points :math:`D_i`.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -664,6 +752,11 @@ def difference_bound(P, Q):
     -------
     sympy number or float
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -681,8 +774,8 @@ def difference_bound(P, Q):
     if not exact:
         return math.sqrt(max(squares))
     if all(sympy.sympify(s).is_number for s in squares):
-        return sympy.sqrt(max(squares))
-    return sympy.sqrt(sympy.Max(*squares))
+        return exact_sqrt(max(squares))
+    return exact_sqrt(sympy.Max(*squares))
 
 
 # ----------------------------------------------------------------------------------------------
@@ -712,6 +805,12 @@ def forward_differences(points, r=1):
     numpy.ndarray
         ``n + 1 - r`` differences.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders
+    above the degree give zero already).
+
     Raises
     ------
     TypeError, ValueError
@@ -723,11 +822,13 @@ def forward_differences(points, r=1):
     >>> print(fmt(forward_differences([[1, 1], [3, 5], [7, 9], [11, 1]], 2)))
     [(2, 0), (0, -12)]
     """
-    P = as_points(points)
-    r = as_count(r, "r")
+    P = as_bezier_points(points)
+    r = as_order(r, "r")
     n = P.shape[0] - 1
     if r > n:
-        raise ValueError(f"r must be at most the degree n = {n} (there are n + 1 - r differences of order r); got r={r}.")
+        raise ValueError(
+            f"r must be at most the degree n = {n} of the points (there are n + 1 - r differences of order r); got r={r}."
+        )
     return _differences(P, r)
 
 
@@ -752,6 +853,12 @@ def derivative_points(points, r=1):
     numpy.ndarray
         ``n + 1 - r`` points (one zero point when r > n).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders
+    above the degree give zero already).
+
     Raises
     ------
     TypeError, ValueError
@@ -765,8 +872,8 @@ def derivative_points(points, r=1):
     >>> print(fmt(derivative_points([[1, 1], [3, 5]], 2)))
     [(0, 0)]
     """
-    P = as_points(points)
-    r = as_count(r, "r")
+    P = as_bezier_points(points)
+    r = as_order(r, "r")
     return _derivative_points(P, r)
 
 
@@ -785,6 +892,11 @@ def hodograph(points):
     numpy.ndarray
         n points (one zero point when n = 0).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -796,7 +908,7 @@ def hodograph(points):
     >>> print(fmt(hodograph([[0, 0], [1, 2], [3, 3], [4, 0]])))
     [(3, 6), (6, 3), (3, -9)]
     """
-    return _derivative_points(as_points(points), 1)
+    return _derivative_points(as_bezier_points(points), 1)
 
 
 def _derivative(P: np.ndarray, t, r: int, method: str):
@@ -843,6 +955,12 @@ def derivative(points, t, r=1, method="differences-first"):
     numpy.ndarray or number
         The derivative vector (a number for flat input).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders
+    above the degree give zero already).
+
     Raises
     ------
     TypeError
@@ -858,7 +976,7 @@ def derivative(points, t, r=1, method="differences-first"):
     (array([6, -36], dtype=object), array([6, -36], dtype=object))
     """
     P, t = _points_and_param(points, t)
-    r = as_count(r, "r")
+    r = as_order(r, "r")
     if not isinstance(method, str):
         raise TypeError(f"method must be a string, one of {', '.join(_METHODS)}; got {method!r}.")
     if method not in _METHODS:
@@ -883,6 +1001,11 @@ def casteljau_tangent(points, t):
     -------
     (p, q, derivative)
         Three points.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -926,6 +1049,11 @@ def endpoint_curvature(points, end=0):
     -------
     sympy number or float
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -938,7 +1066,7 @@ def endpoint_curvature(points, end=0):
     >>> endpoint_curvature([[0, 0], [2, 0], [1, 1]], end=1)
     sqrt(2)/4
     """
-    P = as_points(points, min_points=1)
+    P = as_bezier_points(points, min_points=1)
     if end not in (0, 1) or isinstance(end, bool):
         raise ValueError(f"end must be 0 (start, t = 0) or 1 (end, t = 1); got {end!r}.")
     _check_planar_or_space(P, "endpoint_curvature")
@@ -953,12 +1081,12 @@ def endpoint_curvature(points, end=0):
     a2 = _norm2(u)
     if _is_zero(a2, exact):
         raise ValueError(
-            f"endpoint_curvature needs a = |P1 - P0| > 0 (the first leg must not be degenerate); "
+            f"endpoint_curvature needs a = |P1 - P0| > 0 (the first leg of the control points must not be degenerate); "
             f"got P0 = P1 = {fmt(P[0])}."
         )
     c2 = _cross_norm2(u, w)
     if exact:
-        return sympy.Rational(n - 1, n) * sympy.sqrt(c2 / a2**3)
+        return times_root(sympy.Rational(n - 1, n), exact_sqrt(c2 / a2**3))
     return (n - 1) / n * math.sqrt(c2 / a2**3)
 
 
@@ -970,7 +1098,10 @@ def _first_two(points, t, what, check):
     exact = is_exact_array(P)
     sq = _norm2(d1)
     if _is_zero(sq, exact):
-        raise ValueError(f"{what} is undefined where the first derivative vanishes; P'(t) = 0 at t={t}.")
+        raise ValueError(
+            f"{what} is undefined where the first derivative vanishes; P'(t) = 0 at t={t} (the control points "
+            "give a singular point there)."
+        )
     return P, d1, d2, sq, exact
 
 
@@ -1004,6 +1135,11 @@ def curvature(points, t):
     -------
     sympy number or float
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -1019,7 +1155,7 @@ def curvature(points, t):
     """
     P, d1, d2, sq, exact = _first_two(points, t, "curvature", lambda P: _check_planar_or_space(P, "curvature"))
     c2 = _cross_norm2(d1, d2)
-    return _tidy(sympy.sqrt(c2 / sq**3)) if exact else math.sqrt(c2 / sq**3)
+    return _tidy(exact_sqrt(c2 / sq**3)) if exact else math.sqrt(c2 / sq**3)
 
 
 def signed_curvature(points, t):
@@ -1039,6 +1175,11 @@ def signed_curvature(points, t):
     -------
     sympy number or float
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -1052,7 +1193,15 @@ def signed_curvature(points, t):
     """
     P, d1, d2, sq, exact = _first_two(points, t, "signed_curvature", lambda P: _check_planar(P, "signed_curvature"))
     c = _cross2(d1, d2)
-    return _tidy(c / sq ** sympy.Rational(3, 2)) if exact else c / sq**1.5
+    if not exact:
+        return c / sq**1.5
+    unevaluated = sympy.Mul(c, sympy.Pow(sq, sympy.Rational(-3, 2), evaluate=False), evaluate=False)
+    if isinstance(sq, sympy.Rational) and max(abs(sq.p).bit_length(), sq.q.bit_length()) > 256:
+        return unevaluated  # not factored (see exact_sqrt)
+    try:
+        return _tidy(c / sq ** sympy.Rational(3, 2))
+    except ValueError:  # sympy's factoring of some long integers fails; keep the power as it stands
+        return unevaluated
 
 
 def _curvature_vector(d1, d2):
@@ -1081,6 +1230,11 @@ def curvature_vector(points, t):
     -------
     numpy.ndarray
         Shape ``(dim,)``.
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -1133,9 +1287,12 @@ class Continuity:
     derivatives_right: tuple
     notes: str
 
+    def __post_init__(self):
+        check_table_fields(self, ints=("C", "G"), tuples=("derivatives_left", "derivatives_right"), strings=("notes",))
+
 
 def _pair(interval, name):
-    if isinstance(interval, (str, bytes)) or not hasattr(interval, "__len__") or len(interval) != 2:
+    if not isinstance(interval, (list, tuple, np.ndarray)) or len(interval) != 2:
         raise TypeError(f"{name} must be a pair (a, b) of numbers; got {interval!r}.")
     return _interval(interval[0], interval[1], (f"{name}[0]", f"{name}[1]"))
 
@@ -1199,6 +1356,12 @@ def continuity(left, right, left_interval=(0, 1), right_interval=(0, 1), max_ord
     Continuity
         ``C``, ``G``, the derivatives on both sides and explanatory notes.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``max_order <= MAX_ORDER = 1000``
+    (orders above the degree give zero already).
+
     Raises
     ------
     TypeError, ValueError
@@ -1213,8 +1376,8 @@ def continuity(left, right, left_interval=(0, 1), right_interval=(0, 1), max_ord
     >>> c.C, c.G
     (0, 1)
     """
-    L = as_points(left, "left")
-    R = as_points(right, "right")
+    L = as_bezier_points(left, "left")
+    R = as_bezier_points(right, "right")
     if L.shape[1:] != R.shape[1:]:
         raise ValueError(f"left and right must have points of the same dimension; got shapes {L.shape} and {R.shape}.")
     aL, bL = _pair(left_interval, "left_interval")
@@ -1222,9 +1385,8 @@ def continuity(left, right, left_interval=(0, 1), right_interval=(0, 1), max_ord
     nL, nR = L.shape[0] - 1, R.shape[0] - 1
     if max_order is None:
         max_order = max(nL, nR)
-    max_order = as_count(max_order, "max_order")
-    if not isinstance(tol, (int, float)) or isinstance(tol, bool) or not tol >= 0:
-        raise ValueError(f"tol must be a non-negative number; got {tol!r}.")
+    max_order = as_order(max_order, "max_order")
+    tol = as_tolerance(tol, "tol")
     L, R, hL, hR = unify(L, R, bL - aL, bR - aR)
     exact = is_exact_array(L)
     flat = L.ndim == 1
@@ -1327,20 +1489,27 @@ class PiecewiseBezier:
     """
 
     def __init__(self, pieces, breakpoints):
-        if isinstance(pieces, (str, bytes)) or not hasattr(pieces, "__len__"):
+        if isinstance(pieces, (str, bytes, set, dict)) or not hasattr(pieces, "__len__"):
             raise TypeError(f"pieces must be a sequence of control point sets; got {type(pieces).__name__}.")
         if len(pieces) == 0:
             raise ValueError("pieces must contain at least one piece; got an empty sequence.")
-        arrays = [as_points(p, f"pieces[{j}]") for j, p in enumerate(pieces)]
+        arrays = [as_bezier_points(p, f"pieces[{j}]") for j, p in enumerate(pieces)]
         for j, a in enumerate(arrays):
             if a.shape[1:] != arrays[0].shape[1:]:
                 raise ValueError(
                     f"pieces must all have points of the same dimension; piece 0 has shape {arrays[0].shape} "
                     f"but piece {j} has shape {a.shape}."
                 )
-        if isinstance(breakpoints, (str, bytes)) or not hasattr(breakpoints, "__len__"):
+        if len(pieces) > MAX_POINTS:
+            raise ValueError(f"pieces must be at most {MAX_POINTS} pieces; got {len(pieces)}.")
+        if isinstance(breakpoints, (str, bytes)) or not hasattr(breakpoints, "__len__") or isinstance(breakpoints, (set, dict)):
             raise TypeError(f"breakpoints must be a sequence of numbers; got {type(breakpoints).__name__}.")
-        bps = [as_scalar(b, f"breakpoints[{k}]") for k, b in enumerate(breakpoints)]
+        if len(breakpoints) != len(arrays) + 1:
+            raise ValueError(
+                f"breakpoints must have one more entry than pieces: expected {len(arrays) + 1} for "
+                f"{len(arrays)} pieces, got {len(breakpoints)}."
+            )
+        bps = [as_number(b, f"breakpoints[{k}]") for k, b in enumerate(breakpoints)]
         if len(bps) != len(arrays) + 1:
             raise ValueError(
                 f"breakpoints must have one more entry than pieces: expected {len(arrays) + 1} for "
@@ -1374,7 +1543,7 @@ class PiecewiseBezier:
         return max(p.shape[0] - 1 for p in self.pieces)
 
     def _check(self, t):
-        t = as_scalar(t)
+        t = as_number(t)
         lo, hi = self.breakpoints[0], self.breakpoints[-1]
         if not (lo <= t <= hi):
             raise ValueError(f"t={t} is outside the curve's domain [t_0, t_r] = [{lo}, {hi}].")
@@ -1460,6 +1629,11 @@ def integrate(coefficients):
     numpy.ndarray
         :math:`q_0..q_{n+1}`.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1470,7 +1644,7 @@ def integrate(coefficients):
     >>> integrate([1, 1, 1])
     array([0, 1/3, 2/3, 1], dtype=object)
     """
-    P = as_points(coefficients, "coefficients")
+    P = as_bezier_points(coefficients, "coefficients")
     n = P.shape[0] - 1
     exact = is_exact_array(P)
     zero = _zero_point(P)
@@ -1500,6 +1674,11 @@ def explicit_area(coefficients):
     -------
     sympy number or float
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1510,7 +1689,7 @@ def explicit_area(coefficients):
     >>> explicit_area([0, 0, 1])        # integral of t^2 on [0, 1]
     1/3
     """
-    P = as_points(coefficients, "coefficients", max_ndim=1)
+    P = as_bezier_points(coefficients, "coefficients", max_ndim=1)
     n = P.shape[0] - 1
     total = P[0]
     for v in P[1:]:
@@ -1535,6 +1714,11 @@ def explicit_points(ys):
     numpy.ndarray
         Shape ``(n + 1, 2)``.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1546,7 +1730,7 @@ def explicit_points(ys):
     >>> print(fmt(explicit_points([0, 2, 1])))
     [(0, 0), (1/2, 2), (1, 1)]
     """
-    Y = as_points(ys, "ys", min_points=2, max_ndim=1)
+    Y = as_bezier_points(ys, "ys", min_points=2, max_ndim=1)
     n = Y.shape[0] - 1
     if is_exact_array(Y):
         return _object_array([v for i in range(n + 1) for v in (sympy.Rational(i, n), Y[i])], (n + 1, 2))
@@ -1669,6 +1853,7 @@ def in_convex_hull(point, points, tol=1e-12):
     """
     if isinstance(point, (str, bytes)) or not hasattr(point, "__len__"):
         raise TypeError(f"point must be a sequence of two coordinates; got {point!r}.")
+    tol = as_tolerance(tol, "tol")
     p = _hull_points([list(point)], "point")[0]
     P = _hull_points(points)
     p, P = unify(p, P)
@@ -1739,7 +1924,7 @@ def affine_map(points, matrix, offset=None):
     dim = P2.shape[1]
     if flat and not isinstance(matrix, (list, tuple, np.ndarray)):
         matrix = [[matrix]]
-    A = as_points(matrix, "matrix")
+    A = as_bezier_points(matrix, "matrix")
     if A.ndim != 2 or A.shape != (dim, dim):
         raise ValueError(f"matrix must be {dim} x {dim} for points of dimension {dim}; got shape {A.shape}.")
     if offset is None:
@@ -1747,7 +1932,7 @@ def affine_map(points, matrix, offset=None):
     else:
         if not isinstance(offset, (list, tuple, np.ndarray)):
             offset = [offset]
-        v = as_points(offset, "offset", max_ndim=1)
+        v = as_bezier_points(offset, "offset", max_ndim=1)
         if v.shape != (dim,):
             raise ValueError(f"offset must have {dim} coordinates for points of dimension {dim}; got {v.shape[0]}.")
     P2, A, v = unify(P2, A, v)
@@ -1808,12 +1993,12 @@ def quarter_circle_cubic(radius=1, center=(0, 0), quadrant=1):
     >>> print(fmt(quarter_circle_cubic(quadrant=2)))
     [(-1, 0), (-1, -4/3 + 4*sqrt(2)/3), (4/3 - 4*sqrt(2)/3, 1), (0, 1)]
     """
-    r = as_scalar(radius, "radius")
+    r = as_number(radius, "radius")
     if not r > 0:
         raise ValueError(f"radius must be positive; got {r}.")
     if isinstance(center, (str, bytes)) or not hasattr(center, "__len__"):
         raise TypeError(f"center must be a pair of numbers; got {center!r}.")
-    q = as_points(list(center), "center", max_ndim=1)
+    q = as_bezier_points(list(center), "center", max_ndim=1)
     if q.shape != (2,):
         raise ValueError(f"center must have 2 coordinates; got {q.shape[0]}.")
     quadrant = as_count(quadrant, "quadrant", minimum=1)
@@ -1831,3 +2016,6 @@ def quarter_circle_cubic(radius=1, center=(0, 0), quadrant=1):
     if exact:
         return _tidy(_object_array([sympy.sympify(v) for v in coords], (4, 2)))
     return np.array(coords, dtype=float).reshape(4, 2)
+
+
+guard_module(globals(), __all__)

@@ -29,7 +29,25 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy
 
-from ._validate import as_count, as_degree, as_params, as_points, as_scalar, is_exact_array, to_float
+from ._validate import (
+    MAX_SYMBOLIC_DEGREE,
+    check_float_work,
+    check_table_fields,
+    check_table_fields,
+    _WHY_POINTS,
+    MAX_POINTS,
+    as_count,
+    as_degree,
+    as_knots,
+    as_number,
+    as_order,
+    as_params,
+    as_points,
+    as_scalar,
+    guard_module,
+    is_exact_array,
+    to_float,
+)
 from .display import fmt_number
 
 __all__ = [
@@ -81,49 +99,8 @@ def _zero(exact):
 
 
 def _check_knots(knots, degree=None, n_points=None, *, need_domain=True):
-    """Validate a knot vector; ``need_domain`` asks for a non-empty domain [t_d, t_{m-d}]."""
-    if isinstance(knots, (str, bytes)) or knots is None or np.isscalar(knots) or isinstance(knots, sympy.Basic):
-        raise TypeError(f"Knots must be a sequence of numbers; got {knots!r} ({type(knots).__name__}).")
-    U = as_points(knots, "knots", min_points=0, max_ndim=1)
-    if U.ndim != 1:
-        raise ValueError(f"Knots must be a flat sequence of numbers; got an array of shape {U.shape}.")
-    if len(U) < 2:
-        raise ValueError(f"Knots must contain at least 2 values; got {len(U)}.")
-    if U.dtype == object:
-        for i, v in enumerate(U):
-            if not v.is_number:
-                raise TypeError(f"Knots must be numbers (their order is needed); knot {i} is the symbolic value {v}.")
-    for i in range(1, len(U)):
-        if U[i] < U[i - 1]:
-            raise ValueError(
-                f"Knots must be non-decreasing; knot {i} (={_num(U[i])}) is smaller than knot {i - 1} (={_num(U[i - 1])})."
-            )
-    if degree is None:
-        if n_points is not None:
-            raise TypeError("validate_knots needs the degree when n_points is given.")
-        return U
-    d = as_degree(degree)
-    m = len(U) - 1
-    if n_points is not None:
-        n_points = as_count(n_points, "n_points", minimum=1)
-        if m + 1 != n_points + d + 1:
-            raise ValueError(
-                f"Expected {n_points + d + 1} knots for {n_points} control points of degree {d} "
-                f"(m = n + d + 1), got {m + 1}."
-            )
-    if need_domain:
-        if m < 2 * d + 1:
-            raise ValueError(
-                f"A B-spline of degree {d} needs at least 2*degree + 2 = {2 * d + 2} knots (at least degree + 1 = "
-                f"{d + 1} control points) so that its domain [t_d, t_(m-d)] is non-empty; got {m + 1} knots."
-            )
-        if not U[d] < U[m - d]:
-            raise ValueError(
-                f"Knots must give a non-empty domain t_d < t_(m-d); here t_{d} = t_{m - d} = {_num(U[d])}."
-            )
-    elif m < d + 1:
-        raise ValueError(f"A basis function of degree {d} needs at least degree + 2 = {d + 2} knots; got {m + 1}.")
-    return U
+    """The shared knot-vector rules (:func:`course_lib._validate.as_knots`)."""
+    return as_knots(knots, "knots", degree, n_points, need_domain=need_domain)
 
 
 def _to_float_knots(U):
@@ -260,6 +237,7 @@ def _basis_funs(U, d, ts, r):
 
 def _evaluate_float(P, U, d, ts):
     """Vectorized evaluation with float arrays P (n+1, ...) and U; ts already checked in the domain."""
+    check_float_work(len(ts), (d + 1) ** 2 + (d + 1) * int(np.prod(P.shape[1:], dtype=np.int64)), "ts", "degree and point")
     last = _last_span(U, d)
     out = np.empty((len(ts),) + P.shape[1:])
     offsets = np.arange(d + 1)
@@ -310,6 +288,11 @@ def validate_knots(knots, degree=None, n_points=None):
     numpy.ndarray
         Shape (m + 1,); ``dtype=object`` of sympy numbers for exact input, float64 otherwise.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError
@@ -344,6 +327,11 @@ def domain(knots, degree):
     -------
     tuple
         ``(t_d, t_{m-d})``.
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -380,6 +368,11 @@ def partition_of_unity_range(knots, degree):
     tuple
         ``(t_d, t_{m-d})``.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -409,6 +402,11 @@ def find_span(knots, degree, t):
     Returns
     -------
     int
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -482,6 +480,11 @@ def continuity_at(knots, degree, value):
     int or float
         ``degree - multiplicity``, or ``math.inf`` when ``value`` is not a knot.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -514,6 +517,11 @@ def is_clamped(knots, degree):
     Returns
     -------
     bool
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -553,6 +561,11 @@ def clamped_knots(n_points, degree, interior=(), start=0, end=1):
     numpy.ndarray
         Shape (n + d + 2,), exact when every input is exact.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -566,15 +579,19 @@ def clamped_knots(n_points, degree, interior=(), start=0, end=1):
     array([0, 0, 0, 1, 1, 1], dtype=object)
     """
     d = as_degree(degree)
-    n_points = as_count(n_points, "n_points", minimum=1)
+    n_points = as_count(n_points, "n_points", minimum=1, maximum=MAX_POINTS, why=_WHY_POINTS)
     if n_points < d + 1:
         raise ValueError(f"A B-spline of degree {d} needs at least degree + 1 = {d + 1} control points; got n_points={n_points}.")
-    a = as_scalar(start, "start")
-    b = as_scalar(end, "end")
+    a = as_number(start, "start")
+    b = as_number(end, "end")
     if not a < b:
         raise ValueError(f"start must be smaller than end; got start={_num(a)}, end={_num(b)}.")
     k = n_points - d - 1
-    if interior is None or len(interior) == 0:
+    if interior is None:
+        interior = ()
+    if isinstance(interior, (str, bytes)) or not hasattr(interior, "__len__") or isinstance(interior, sympy.Basic):
+        raise TypeError(f"interior must be a sequence of interior knots; got {interior!r} ({type(interior).__name__}).")
+    if len(interior) == 0:
         if _is_exact_scalar(a) and _is_exact_scalar(b):
             inner = [a + (b - a) * sympy.Rational(i, k + 1) for i in range(1, k + 1)]
         else:
@@ -590,7 +607,10 @@ def clamped_knots(n_points, degree, interior=(), start=0, end=1):
         for i, u in enumerate(inner):
             if u < a or u > b:
                 raise ValueError(f"Interior knots must lie in [start, end] = [{_num(a)}, {_num(b)}]; interior knot {i} is {_num(u)}.")
-    return _check_knots([a] * (d + 1) + inner + [b] * (d + 1), d, n_points)
+    try:
+        return _check_knots([a] * (d + 1) + inner + [b] * (d + 1), d, n_points)
+    except ValueError as exc:
+        raise ValueError(f"start={_num(a)}, end={_num(b)} and interior give no valid knot vector: {exc}") from None
 
 
 def uniform_knots(n_points, degree, start=0, step=1):
@@ -611,6 +631,11 @@ def uniform_knots(n_points, degree, start=0, step=1):
     numpy.ndarray
         Shape (n + d + 2,).
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -622,16 +647,19 @@ def uniform_knots(n_points, degree, start=0, step=1):
     array([0, 1, 2, 3, 4, 5, 6], dtype=object)
     """
     d = as_degree(degree)
-    n_points = as_count(n_points, "n_points", minimum=1)
+    n_points = as_count(n_points, "n_points", minimum=1, maximum=MAX_POINTS, why=_WHY_POINTS)
     if n_points < d + 1:
         raise ValueError(f"A B-spline of degree {d} needs at least degree + 1 = {d + 1} control points; got n_points={n_points}.")
-    a = as_scalar(start, "start")
-    h = as_scalar(step, "step")
+    a = as_number(start, "start")
+    h = as_number(step, "step")
     if not h > 0:
         raise ValueError(f"step must be positive; got {_num(h)}.")
     if not (_is_exact_scalar(a) and _is_exact_scalar(h)):
         a, h = float(a), float(h)
-    return _check_knots([a + i * h for i in range(n_points + d + 1)], d, n_points)
+    try:
+        return _check_knots([a + i * h for i in range(n_points + d + 1)], d, n_points)
+    except ValueError as exc:  # float rounding: start so large that step vanishes beside it
+        raise ValueError(f"start={_num(a)} and step={_num(h)} give no valid knot vector in floats: {exc}") from None
 
 
 # ----------------------------------------------------------------------------------------------
@@ -639,18 +667,24 @@ def uniform_knots(n_points, degree, start=0, step=1):
 # ----------------------------------------------------------------------------------------------
 
 
-def _setup_basis(i, degree, knots, t=None):
+_MISSING = object()  # "no parameter": the symbolic basis functions take none
+
+
+def _setup_basis(i, degree, knots, t=_MISSING):
     d = as_degree(degree)
     U = _check_knots(knots, d, need_domain=False)
     m = len(U) - 1
-    if i is not None:
+    if i is not _MISSING:
         i = as_count(i, "i", minimum=0)
         if i > m - d - 1:
             raise ValueError(
-                f"i must be the index of a basis function, 0 <= i <= m - d - 1 = {m - d - 1}; got {i}."
+                f"i must be the index of a basis function of degree {d} on {m + 1} knots, "
+                f"0 <= i <= m - d - 1 = {m - d - 1}; got {i}."
             )
     exact = is_exact_array(U)
-    if t is not None:
+    if t is _MISSING:
+        t = None
+    else:
         t = _check_number(t)
         exact = exact and _is_exact_scalar(t)
         if not exact:
@@ -691,6 +725,11 @@ def basis(i, degree, knots, t):
     number
         Exact when the knots and ``t`` are exact, float otherwise.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -730,6 +769,11 @@ def basis_all(degree, knots, t):
     numpy.ndarray
         Shape (m - d,).
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -740,7 +784,7 @@ def basis_all(degree, knots, t):
     >>> basis_all(2, [1, 2, 4, 5, 7, 9, 11], 6)
     array([0, 1/6, 17/24, 1/8], dtype=object)
     """
-    d, U, _, t, exact = _setup_basis(None, degree, knots, t)
+    d, U, _, t, exact = _setup_basis(_MISSING, degree, knots, t)
     m = len(U) - 1
     j = _degree0_index(U, d, t)
     levels = _local_levels(U, d, t, j, exact)
@@ -774,6 +818,10 @@ def basis_piecewise(i, degree, knots, symbol=None):
     list of ((a, b), sympy.Expr)
         Expanded polynomials with exact coefficients, spans in increasing order.
 
+    Bounds
+    ------
+    ``degree <= MAX_SYMBOLIC_DEGREE = 8`` (the symbolic expansion takes minutes beyond that).
+
     Raises
     ------
     TypeError
@@ -790,6 +838,11 @@ def basis_piecewise(i, degree, knots, symbol=None):
     7 9 (t - 9)**2/8
     """
     d, U, i, _, exact = _setup_basis(i, degree, knots)
+    if d > MAX_SYMBOLIC_DEGREE:
+        raise ValueError(
+            f"degree must be at most {MAX_SYMBOLIC_DEGREE} for the symbolic pieces (their expansion takes "
+            f"minutes beyond that); got {d}."
+        )
     if not exact:
         raise TypeError("basis_piecewise needs exact knots (ints, Fractions or sympy numbers); convert floats with course_lib.Q.")
     x = sympy.Symbol("t") if symbol is None else symbol
@@ -821,6 +874,10 @@ def basis_piecewise_function(i, degree, knots, symbol=None):
     Returns
     -------
     sympy.Piecewise
+
+    Bounds
+    ------
+    ``degree <= MAX_SYMBOLIC_DEGREE = 8`` (the symbolic expansion takes minutes beyond that).
 
     Raises
     ------
@@ -872,6 +929,12 @@ def basis_derivative(i, degree, knots, t, order=1):
     -------
     number
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``order <= MAX_ORDER = 1000`` (orders above the degree give zero
+    already).
+
     Raises
     ------
     TypeError, ValueError
@@ -887,7 +950,7 @@ def basis_derivative(i, degree, knots, t, order=1):
     (-7/12, 0)
     """
     d, U, i, t, exact = _setup_basis(i, degree, knots, t)
-    q = as_count(order, "order", minimum=0)
+    q = as_order(order, "order")
     zero = _zero(exact)
     if q > d:
         return zero
@@ -945,6 +1008,9 @@ class DeBoorTable:
     points: list = field(default_factory=list)
     alphas: list = field(default_factory=list)
 
+    def __post_init__(self):
+        check_table_fields(self, ints=("span",), scalars=("t",), lists_of_dicts=("points", "alphas"))
+
     @property
     def degree(self) -> int:
         return len(self.points) - 1
@@ -1001,6 +1067,11 @@ def de_boor_levels(points, knots, degree, t):
     -------
     DeBoorTable
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1045,6 +1116,11 @@ def de_boor(points, knots, degree, t):
     numpy.ndarray or number
         One point (shape (dim,)), or a number for 1-D control values.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1080,6 +1156,12 @@ def evaluate(points, knots, degree, ts):
     -------
     numpy.ndarray
         float64, shape (N, dim), or (N,) for 1-D control values.
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); at most ``MAX_SAMPLES = 100000`` parameters and ``MAX_FLOAT_WORK = 2e7``
+    operations in all.
 
     Raises
     ------
@@ -1157,6 +1239,11 @@ def derivative_points(points, knots, degree, r=1):
         ``(points_r, knots_r, degree_r)``: arrays of shape (n - r + 1, dim) and (m - 2r + 1,),
         and ``d - r``.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders above the degree give zero already).
+
     Raises
     ------
     TypeError, ValueError
@@ -1171,7 +1258,7 @@ def derivative_points(points, knots, degree, r=1):
            [1, -1]], dtype=object), array([2, 4, 5, 7, 9], dtype=object), 1)
     """
     P, U, d, exact, _ = _setup_curve(points, knots, degree)
-    r = as_count(r, "r", minimum=0)
+    r = as_order(r, "r")
     return _derivative_points(P, U, d, r, exact)
 
 
@@ -1194,6 +1281,11 @@ def derivative(points, knots, degree, t, r=1):
     -------
     numpy.ndarray or number
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders above the degree give zero already).
+
     Raises
     ------
     TypeError, ValueError
@@ -1210,7 +1302,7 @@ def derivative(points, knots, degree, t, r=1):
     array([-1/2, -7/6], dtype=object)
     """
     P, U, d, exact, (t,) = _setup_curve(points, knots, degree, (t, "t"))
-    r = as_count(r, "r", minimum=0)
+    r = as_order(r, "r")
     _span(U, d, t)
     Q, V, e = _derivative_points(P, U, d, r, exact)
     s = _span(V, e, t)
@@ -1236,6 +1328,12 @@ def evaluate_derivative(points, knots, degree, ts, r=1):
     numpy.ndarray
         float64, shape (N, dim) or (N,).
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``r <= MAX_ORDER = 1000`` (orders above the degree give zero already);
+    at most ``MAX_SAMPLES = 100000`` parameters and ``MAX_FLOAT_WORK = 2e7`` operations in all.
+
     Raises
     ------
     TypeError, ValueError
@@ -1251,7 +1349,7 @@ def evaluate_derivative(points, knots, degree, ts, r=1):
     d = as_degree(degree)
     P = as_points(points, "points")
     U = _check_knots(knots, d, len(P))
-    r = as_count(r, "r", minimum=0)
+    r = as_order(r, "r")
     ts = as_params(ts, "ts")
     _check_params_in_domain(U, d, ts)
     Q, V, e = _derivative_points(to_float(P), to_float(U), d, r, False)
@@ -1293,19 +1391,19 @@ class KnotInsertionTable:
     new_points: np.ndarray
     new_knots: np.ndarray
 
+    def __post_init__(self):
+        check_table_fields(self, ints=("s",), scalars=("t",), dicts=("alphas",), arrays=("new_points", "new_knots"))
+
 
 def _insert_once(P, U, d, t, exact):
     s = _span(U, d, t)
     alphas = {}
-    rows = [P[i] for i in range(s - d + 1)]
-    for i in range(s - d + 1, s + 1):
+    middle = np.empty((d,) + P.shape[1:], dtype=object if exact else float)
+    for k, i in enumerate(range(s - d + 1, s + 1)):
         a = (t - U[i]) / (U[i + d] - U[i])
         alphas[i] = a
-        rows.append(_tidy((1 - a) * P[i - 1] + a * P[i]))
-    rows.extend(P[i - 1] for i in range(s + 1, len(P) + 1))
-    newP = np.empty((len(P) + 1,) + P.shape[1:], dtype=object if exact else float)
-    for k, row in enumerate(rows):
-        newP[k] = row
+        middle[k] = _tidy((1 - a) * P[i - 1] + a * P[i])
+    newP = np.concatenate([P[: s - d + 1], middle, P[s:]]).astype(object if exact else float, copy=False)
     newU = np.concatenate([U[: s + 1], np.array([t], dtype=U.dtype), U[s + 1 :]])
     return s, alphas, newP, newU
 
@@ -1351,6 +1449,11 @@ def knot_insertion_table(points, knots, degree, t):
     -------
     KnotInsertionTable
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1388,6 +1491,11 @@ def insert_knot(points, knots, degree, t, times=1):
     -------
     tuple
         ``(new_points, new_knots)`` with n + 1 + times points and m + 1 + times knots.
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -1430,6 +1538,11 @@ def bezier_pieces(points, knots, degree):
         Each array has shape (d + 1, dim); the segment on [a, b] is the Bézier curve of these points
         in :math:`u = (t - a)/(b - a)`.
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -1455,3 +1568,6 @@ def bezier_pieces(points, knots, degree):
         if U[r] < U[r + 1]:
             pieces.append(((U[r], U[r + 1]), P[r - d : r + 1].copy()))
     return pieces
+
+
+guard_module(globals(), __all__, allow_inf=("continuity_at",))

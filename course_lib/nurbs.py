@@ -28,7 +28,21 @@ import numpy as np
 import sympy
 
 from . import bspline as _bs
-from ._validate import as_count, as_degree, as_params, as_points, as_scalar, as_weights, is_exact_array, to_float
+from ._validate import (
+    check_table_fields,
+    as_count,
+    as_degree,
+    as_number,
+    as_option,
+    as_order,
+    as_params,
+    as_points,
+    as_scalar,
+    as_weights,
+    guard_module,
+    is_exact_array,
+    to_float,
+)
 from .display import fmt_number
 
 __all__ = [
@@ -163,6 +177,9 @@ class RationalDeBoorTable:
     weights: list = field(default_factory=list)
     alphas: list = field(default_factory=list)
 
+    def __post_init__(self):
+        check_table_fields(self, ints=("span",), scalars=("t",), lists_of_dicts=("points", "weights", "alphas"))
+
     @property
     def degree(self) -> int:
         return len(self.points) - 1
@@ -211,6 +228,11 @@ def de_boor_levels(points, weights, knots, degree, t):
     Returns
     -------
     RationalDeBoorTable
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -264,6 +286,11 @@ def de_boor(points, weights, knots, degree, t):
     -------
     numpy.ndarray or number
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
+
     Raises
     ------
     TypeError, ValueError
@@ -296,6 +323,11 @@ def evaluate(points, weights, knots, degree, ts):
     -------
     numpy.ndarray
         float64, shape (N, dim), or (N,) for 1-D control values.
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -334,7 +366,13 @@ def evaluate(points, weights, knots, degree, ts):
 def _rational_setup(degree, knots, weights, t):
     d = as_degree(degree)
     w = as_weights(weights, len(as_points(weights, "weights", max_ndim=1)), rule="nonzero")
-    U = _bs._check_knots(knots, d, len(w))
+    U = _bs._check_knots(knots, d)
+    if len(U) != len(w) + d + 1:
+        raise ValueError(
+            f"weights must have one weight per basis function: {len(U) - d - 1} for {len(U)} knots of degree {d} "
+            f"(n + 1 = m - d), got {len(w)}."
+        )
+    U = _bs._check_knots(U, d, len(w))
     t = _bs._check_number(t)
     exact = is_exact_array(w) and is_exact_array(U) and isinstance(t, sympy.Basic)
     if not exact:
@@ -365,6 +403,11 @@ def rational_basis_all(degree, knots, weights, t):
     -------
     numpy.ndarray
         Shape (n + 1,).
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -397,6 +440,11 @@ def rational_basis(i, degree, knots, weights, t):
     Returns
     -------
     number
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes).
 
     Raises
     ------
@@ -447,6 +495,12 @@ def derivatives(points, weights, knots, degree, t, r=1):
     list
         r + 1 points (or numbers for 1-D control values).
 
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``r <= MAX_RATIONAL_ORDER = 32`` (order r needs every lower order, r**2
+    exact terms).
+
     Raises
     ------
     TypeError, ValueError
@@ -459,7 +513,7 @@ def derivatives(points, weights, knots, degree, t, r=1):
     (array([1, 0], dtype=object), array([0, 1], dtype=object))
     """
     P, w, U, d, exact, (t,) = _setup(points, weights, knots, degree, (t, "t"))
-    r = as_count(r, "r", minimum=0)
+    r = as_order(r, "r", rational=True)
     _bs._span(U, d, t)
     H = _homogeneous(P, w, exact)
     fs, gs = [], []
@@ -497,6 +551,12 @@ def derivative(points, weights, knots, degree, t, r=1):
     Returns
     -------
     numpy.ndarray or number
+
+    Bounds
+    ------
+    ``degree <= MAX_DEGREE = 48`` and at most ``MAX_POINTS = 1000`` control points (exact arithmetic
+    beyond that takes minutes); ``r <= MAX_RATIONAL_ORDER = 32`` (order r needs every lower order, r**2
+    exact terms).
 
     Raises
     ------
@@ -561,13 +621,15 @@ def circle(radius=1, center=(0, 0), kind="seven"):
     >>> de_boor(P, w, U, d, sympy.Rational(1, 8))
     array([4/5, 3/5], dtype=object)
     """
-    rad = as_scalar(radius, "radius")
+    rad = as_number(radius, "radius")
     if not rad > 0:
         raise ValueError(f"radius must be positive; got {fmt_number(rad)}.")
     c = as_points([center], "center")
     if c.ndim != 2 or c.shape[1] != 2:
         raise ValueError(f"center must be a point of the plane (2 coordinates); got {center!r}.")
     c = c[0]
+    if not isinstance(kind, str):
+        raise TypeError(f"kind must be the string 'seven' or 'nine'; got {kind!r} ({type(kind).__name__}).")
     if kind == "seven":
         unit = [[1, 0], [1, 1], [-1, 1], [-1, 0], [-1, -1], [1, -1], [1, 0]]
         h = sympy.Rational(1, 2)
@@ -594,3 +656,6 @@ def circle(radius=1, center=(0, 0), kind="seven"):
     if not exact:
         return to_float(P), to_float(W), to_float(K), 2
     return P, W, K, 2
+
+
+guard_module(globals(), __all__)

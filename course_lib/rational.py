@@ -34,7 +34,23 @@ import numpy as np
 import sympy
 from sympy.simplify.radsimp import rad_rationalize
 
-from ._validate import as_count, as_params, as_points, as_scalar, as_weights, to_float
+from ._validate import (
+    times_root,
+    check_float_work,
+    exact_sqrt,
+    WEIGHT_RTOL,
+    as_bezier_points,
+    as_count,
+    as_number,
+    as_order,
+    as_params,
+    as_points,
+    as_scalar,
+    as_tolerance,
+    as_weights,
+    guard_module,
+    to_float,
+)
 
 __all__ = [
     "homogeneous",
@@ -114,9 +130,16 @@ def _simple_algebraic(v) -> bool:
     return sympy.count_ops(v) <= 400
 
 
+def _long_rational(v) -> bool:
+    """A rational whose square root sympy would factor for minutes (see ``exact_sqrt``)."""
+    return isinstance(v, sympy.Rational) and max(abs(v.p).bit_length(), v.q.bit_length()) > 256
+
+
 def _tidy_value(v):
     if not isinstance(v, sympy.Basic) or isinstance(v, sympy.Rational):
         return v
+    if v.is_number and any(_long_rational(a) for a in v.atoms(sympy.Rational)):
+        return v  # simplifying radicals of long numbers factors them: keep the value as computed
     if v.free_symbols:
         # one symbol (typically t): cancel to p/q in lowest terms; several symbols: one fraction
         # without the gcd, which would be slow
@@ -161,7 +184,7 @@ def _zeros(size: int, exact: bool):
 def _sign_decided(x, name: str):
     """Raise TypeError when the sign of an exact value cannot be decided (it contains symbols)."""
     if isinstance(x, sympy.Basic) and x.free_symbols:
-        raise TypeError(f"{name} must be numeric to decide its sign; got the symbolic value {x}.")
+        raise TypeError(f"{name} must be numeric to decide its sign (symbolic weights or points); got the symbolic value {x}.")
 
 
 def _require_positive(x, name: str, why: str):
@@ -180,7 +203,7 @@ def _require_positive(x, name: str, why: str):
 
 def _curve(points, weights, *, min_points: int = 1):
     """Validate control points and weights; return ``(P, w, flat)`` with ``P`` of shape (n+1, dim)."""
-    P = as_points(points, "points", min_points=min_points)
+    P = as_bezier_points(points, "points", min_points=min_points)
     flat = P.ndim == 1
     if flat:
         P = P.reshape(-1, 1)
@@ -317,6 +340,11 @@ def homogeneous(points, weights):
     numpy.ndarray, shape (n + 1, dim + 1)
         The homogeneous points, one per row.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     TypeError
@@ -352,6 +380,11 @@ def project(hpoints):
     -------
     numpy.ndarray, shape (m, dim)
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -369,16 +402,17 @@ def project(hpoints):
            [1, 2],
            [1, 2]], dtype=object)
     """
-    H = as_points(hpoints, "hpoints")
+    H = as_bezier_points(hpoints, "hpoints")
     if H.ndim != 2 or H.shape[1] < 2:
         raise ValueError(
             "hpoints must be rows (X_1, ..., X_d, W) with at least two coordinates each; got shape "
             f"{H.shape}."
         )
     for i, row in enumerate(H):
-        if _is_zero(row[-1]):
+        if _is_zero(row[-1]) or (H.dtype != object and abs(row[-1]) <= WEIGHT_RTOL * float(np.max(np.abs(row)))):
             raise ValueError(
-                f"Homogeneous points must have W != 0 to be projected; row {i} = {_text(row)} has W = 0, "
+                f"Homogeneous points (hpoints) must have W != 0 to be projected (a float W counts as 0 when "
+                f"|W| <= {WEIGHT_RTOL:g} * max |X_j, W|); row {i} = {_text(row)} has W = {_text(row[-1])}, "
                 f"a point at infinity in the direction {_text(row[:-1])}."
             )
     return _tidy(H[:, :-1] / H[:, -1:])
@@ -417,6 +451,11 @@ def rational_de_casteljau(points, weights, t, method="homogeneous"):
     Returns
     -------
     numpy.ndarray, shape (dim,), or a number for 1-D (flat) control points
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -507,6 +546,11 @@ def rational_de_casteljau_levels(points, weights, t, method="homogeneous"):
     weight_levels : list of n + 1 numpy.ndarray
         ``weight_levels[r]`` has shape (n + 1 - r,).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -594,6 +638,11 @@ def rational_subdivide(points, weights, tau):
     (left_points, left_weights), (right_points, right_weights)
         Arrays of shapes (n + 1, dim) (or (n + 1,)) and (n + 1,).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -646,6 +695,11 @@ def rational_elevate(points, weights):
     -------
     (points, weights)
         Shapes (n + 2, dim) (or (n + 2,)) and (n + 2,).
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -717,6 +771,12 @@ def rational_evaluate(points, weights, ts):
     -------
     numpy.ndarray, shape (N, dim), or (N,) for flat control points
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); at most ``MAX_SAMPLES = 100000``
+    parameters and ``MAX_FLOAT_WORK = 2e7`` operations in all.
+
     Raises
     ------
     ValueError
@@ -751,6 +811,7 @@ def _float_curve(points, weights, ts):
     P, w, flat = _curve(points, weights)
     ts = as_params(ts, "ts")
     P, w = _to_kind(False, P, w)
+    check_float_work(len(ts), 4 * len(P) * (P.shape[1] + 1))
     return _homog(P, w), ts, flat
 
 
@@ -795,6 +856,12 @@ def rational_derivatives(points, weights, t, r):
     -------
     list of r + 1 numpy.ndarray of shape (dim,) (numbers for flat control points)
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_RATIONAL_ORDER = 32``
+    (order r needs every lower order, r**2 exact terms).
+
     Raises
     ------
     ValueError
@@ -810,7 +877,7 @@ def rational_derivatives(points, weights, t, r):
     >>> rational_derivatives([[1, 0], [1, 1], [0, 1]], [1, 1, 2], 0, 3)
     [array([1, 0], dtype=object), array([0, 2], dtype=object), array([-4, 0], dtype=object), array([0, -12], dtype=object)]
     """
-    r = as_count(r, "r")
+    r = as_order(r, "r", rational=True)
     P, w, flat = _curve(points, weights)
     t = as_scalar(t, "t")
     exact = _all_exact(P, w, t)
@@ -874,6 +941,13 @@ def rational_derivatives_at(points, weights, ts, r):
     numpy.ndarray, shape (r + 1, N, dim), or (r + 1, N) for flat control points
         Entry ``[k, m]`` is :math:`B^{(k)}(t_m)`.
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_RATIONAL_ORDER = 32``
+    (order r needs every lower order, r**2 exact terms); at most ``MAX_SAMPLES = 100000`` parameters and
+    ``MAX_FLOAT_WORK = 2e7`` operations in all.
+
     Raises
     ------
     ValueError
@@ -896,7 +970,7 @@ def rational_derivatives_at(points, weights, ts, r):
            [ -4.,   0.],
            [  0., -12.]])
     """
-    r = as_count(r, "r")
+    r = as_order(r, "r", rational=True)
     D, ts, flat = _float_curve(points, weights, ts)
     n, d = len(D) - 1, D.shape[1] - 1
     hder = np.zeros((r + 1, len(ts), d + 1))
@@ -937,6 +1011,12 @@ def rational_derivative(points, weights, t, r=1):
     -------
     numpy.ndarray, shape (dim,), or a number for flat control points
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes); ``r <= MAX_RATIONAL_ORDER = 32``
+    (order r needs every lower order, r**2 exact terms).
+
     Raises
     ------
     ValueError
@@ -963,7 +1043,9 @@ def _curvature_from(d1, d2, exact, t):
         )
     gram = aa * _dot(d2, d2) - _dot(d1, d2) ** 2
     if exact:
-        return _tidy(sympy.sqrt(gram) / (aa * sympy.sqrt(aa)))
+        if _long_rational(gram) or _long_rational(aa):  # one root, never factored (see exact_sqrt)
+            return exact_sqrt(gram / aa**3)
+        return _tidy(exact_sqrt(gram) / (aa * exact_sqrt(aa)))
     return math.sqrt(max(float(gram), 0.0)) / float(aa) ** 1.5
 
 
@@ -984,6 +1066,11 @@ def rational_curvature(points, weights, t):
     Returns
     -------
     number
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -1028,6 +1115,11 @@ def endpoint_tangent(points, weights, end=0):
     Returns
     -------
     numpy.ndarray, shape (dim,), or a number for flat control points
+
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
 
     Raises
     ------
@@ -1085,6 +1177,11 @@ def endpoint_curvature(points, weights, end=0):
     -------
     number
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -1128,7 +1225,9 @@ def endpoint_curvature(points, weights, end=0):
     gram = uu * _dot(v, v) - _dot(u, v) ** 2
     factor = abs(w[0] * w[2]) / w[1] ** 2
     if exact:
-        value = factor * sympy.Rational(n - 1, n) * sympy.sqrt(gram) / (uu * sympy.sqrt(uu))
+        if _long_rational(gram) or _long_rational(uu) or _long_rational(factor):
+            return times_root(sympy.Rational(n - 1, n) * factor, exact_sqrt(gram / uu**3))
+        value = factor * sympy.Rational(n - 1, n) * exact_sqrt(gram) / (uu * exact_sqrt(uu))
         return _tidy(value)
     return float(factor) * (n - 1) / n * math.sqrt(max(gram, 0.0)) / uu**1.5
 
@@ -1158,6 +1257,11 @@ def reparametrize(weights, b):
     -------
     numpy.ndarray, shape (n + 1,)
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -1170,7 +1274,9 @@ def reparametrize(weights, b):
     >>> reparametrize([1, 1, 2], 2)
     array([1, 2, 8], dtype=object)
     """
-    w = as_points(weights, "weights", max_ndim=1)
+    w = as_bezier_points(weights, "weights", max_ndim=1)
+    if all(_is_zero(v) for v in w):
+        raise ValueError(f"weights must not all be zero (the curve would be undefined); got {_text(w)}.")
     b = as_scalar(b, "b")
     _require_positive(b, "b", "the substitution t = b u/((1 - u) + b u) must map [0, 1] onto [0, 1]")
     exact = _all_exact(w, b)
@@ -1227,7 +1333,7 @@ def _arc_args(theta, radius, center, start):
     theta = as_scalar(theta, "theta")
     radius = as_scalar(radius, "radius")
     _require_positive(radius, "radius", "a circle has a positive radius")
-    C = as_points(center, "center", max_ndim=1)
+    C = as_bezier_points(center, "center", max_ndim=1)
     if C.shape != (2,):
         raise ValueError(f"center must be a 2-D point (x, y); got {C.shape[0]} coordinates.")
     start = as_scalar(start, "start")
@@ -1552,7 +1658,7 @@ def shape_factor(weights):
 
 
 def _quadratic_weights(weights):
-    w = as_points(weights, "weights", max_ndim=1)
+    w = as_bezier_points(weights, "weights", max_ndim=1)
     if len(w) != 3:
         raise ValueError(f"A quadratic rational Bézier curve has 3 weights (w_0, w_1, w_2); got {len(w)}.")
     if all(_is_zero(v) for v in w):
@@ -1601,6 +1707,7 @@ def conic_type(weights, rtol=1e-12):
     ('ellipse', 'parabola', 'hyperbola')
     """
     w = _quadratic_weights(weights)
+    rtol = as_tolerance(rtol, "rtol")
     disc = w[1] ** 2 - w[0] * w[2]
     if w.dtype == object:
         disc = sympy.simplify(disc)
@@ -1653,6 +1760,11 @@ def is_circular_arc(points, weights, rtol=1e-9):
     -------
     bool
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -1668,6 +1780,7 @@ def is_circular_arc(points, weights, rtol=1e-9):
     False
     """
     P, w, flat = _curve(points, weights)
+    rtol = as_tolerance(rtol, "rtol")
     if len(P) != 3:
         raise ValueError(f"is_circular_arc needs the 3 control points of a quadratic curve; got {len(P)}.")
     _require_nonzero_weights(w, range(3), "a zero weight is a point at infinity, not a control point of an arc")
@@ -1717,6 +1830,11 @@ def projective_map(points, weights, matrix):
     (points, weights)
         Shapes (n + 1, dim) (or (n + 1,)) and (n + 1,).
 
+    Bounds
+    ------
+    at most ``MAX_DEGREE + 1 = 49`` exact control points or ``MAX_FLOAT_DEGREE + 1 = 1001`` float ones
+    (degree 48 / 1000: exact arithmetic beyond that takes minutes).
+
     Raises
     ------
     ValueError
@@ -1737,7 +1855,7 @@ def projective_map(points, weights, matrix):
     """
     P, w, flat = _curve(points, weights)
     d = P.shape[1]
-    M = as_points(matrix, "matrix")
+    M = as_bezier_points(matrix, "matrix")
     if M.ndim != 2 or M.shape != (d + 1, d + 1):
         raise ValueError(
             f"matrix must have shape ({d + 1}, {d + 1}) (dim + 1 for {d}-D points, acting on homogeneous row "
@@ -1747,7 +1865,10 @@ def projective_map(points, weights, matrix):
     P, w, M = _to_kind(exact, P, w, M)
     H = _homog(P, w)
     Hm = np.dot(H, M)
-    Q, v = _dehomog(Hm, "image control point")
+    try:
+        Q, v = _dehomog(Hm, "image control point")
+    except ValueError as exc:
+        raise ValueError(f"{exc} (The matrix maps a control point to the zero vector.)") from None
     return _finish(Q, flat), _tidy(v)
 
 
@@ -1786,12 +1907,12 @@ def affine_map(points, matrix, offset=None):
            [0, 1],
            [0, 0]], dtype=object)
     """
-    P = as_points(points, "points")
+    P = as_bezier_points(points, "points")
     flat = P.ndim == 1
     if flat:
         P = P.reshape(-1, 1)
     d = P.shape[1]
-    A = as_points(matrix, "matrix")
+    A = as_bezier_points(matrix, "matrix")
     if A.ndim != 2 or A.shape[0] != d:
         raise ValueError(
             f"matrix must have {d} rows (one per coordinate of the {d}-D points, row-vector convention "
@@ -1801,7 +1922,7 @@ def affine_map(points, matrix, offset=None):
     if offset is None:
         o = np.array([sympy.Integer(0)] * k, dtype=object)
     else:
-        o = as_points(offset, "offset", max_ndim=1)
+        o = as_bezier_points(offset, "offset", max_ndim=1)
         if o.shape != (k,):
             raise ValueError(f"offset must have {k} coordinates (the columns of matrix); got {o.shape[0]}.")
     exact = _all_exact(P, A, o)
@@ -1810,3 +1931,6 @@ def affine_map(points, matrix, offset=None):
     if flat and k == 1:
         out = out[:, 0]
     return _tidy(out)
+
+
+guard_module(globals(), __all__)
