@@ -1,4 +1,4 @@
-# Three commands for a fresh Linux machine with Python 3.10-3.13 (no conda):
+# Three commands for a fresh Linux machine with Python 3.11-3.13 (no conda):
 #   make lab    create .venv and open the course in JupyterLab (your work goes to workspace/)
 #   make test   create .venv and run every test tier (unit, notebooks, grading, browser)
 #   make quick  the fast unit tests (under a minute)
@@ -63,8 +63,8 @@ benchmarks: $(STAMP)
 
 # refresh the lock from pyproject.toml (newest releases that satisfy it), then run make test
 lock: $(STAMP)
-	$(UV) pip compile pyproject.toml --extra test --universal --fork-strategy fewest \
-	  --python-version 3.10 --upgrade --quiet -o $(LOCK)
+	$(UV) pip compile pyproject.toml --extra test --universal \
+	  --python-version 3.11 --upgrade --quiet -o $(LOCK)
 
 clean:
 	rm -rf $(VENV) .pytest_cache artifacts

@@ -4,7 +4,7 @@ name: cagd-course
 channels:
   - conda-forge
 dependencies:
-  - python>=3.10
+  - python>=3.11
   - pip
   # runtime (pyproject: dependencies)
   - numpy>=1.24

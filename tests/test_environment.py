@@ -198,7 +198,7 @@ def test_set_up_commands_install_the_lock():
     # the lock says how it was made, and make lock makes it the same way
     header = LOCK.read_text().splitlines()[1]
     lock_rule = re.search(r"^lock:.*\n((?:\t.*\n)+)", makefile, re.M).group(1).replace("\\\n", " ")
-    for option in ("--extra test", "--universal", "--fork-strategy fewest", "--python-version 3.10"):
+    for option in ("--extra test", "--universal", "--python-version 3.11"):
         assert option in header and option in " ".join(lock_rule.split()), option
 
 
