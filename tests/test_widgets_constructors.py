@@ -102,7 +102,7 @@ CASES = [
         "nurbs_explorer",
         "kind",
         {},
-        [("eight", ValueError), (7, ValueError), (None, ValueError), (["seven"], ValueError)],
+        [("eight", ValueError), (7, TypeError), (None, TypeError), (["seven"], TypeError)],  # not a string: TypeError
     ),
 ]
 PARAMS = [
