@@ -1,7 +1,7 @@
 # Three commands for a fresh Linux machine with Python 3.11-3.13 (no conda):
 #   make lab    create .venv and open the course in JupyterLab (your work goes to workspace/)
 #   make test   create .venv and run every test tier (unit, notebooks, grading, browser)
-#   make quick  the fast unit tests (under a minute)
+#   make quick  the unit tests without the slow ones (notebook runs, servers)
 # Both set-up commands install the exact versions of requirements/lock.txt (the tested set).
 PYTHON ?= python3
 VENV   ?= .venv
