@@ -34,6 +34,7 @@ import argparse
 import os
 import pathlib
 import re
+import resource
 import shlex
 import subprocess
 import sys
@@ -126,7 +127,11 @@ def commands(tiers, quick=False, chapter=None):
 
 
 def run(tier, argv, extra_env):
-    """Run one tier, its output passed through; return (exit status, seconds, counts)."""
+    """Run one tier, its output passed through; return (exit status, seconds, counts, CPU).
+
+    CPU is the user and system time of the tier's processes that ended and were waited for
+    (pytest, its workers, the kernels and graders they started), in seconds.
+    """
     print(
         f"\n=== {tier}: {' '.join(a if ' ' not in a else repr(a) for a in argv[1:])}", flush=True
     )
@@ -135,6 +140,7 @@ def run(tier, argv, extra_env):
     # bytecode of the course's modules and pytest's rewritten tests instead of compiling them anew
     env.pop("PYTHONDONTWRITEBYTECODE", None)
     start = time.monotonic()
+    used = resource.getrusage(resource.RUSAGE_CHILDREN)
     proc = subprocess.Popen(
         argv, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT
     )
@@ -158,7 +164,9 @@ def run(tier, argv, extra_env):
     }
     if status == 5 and not counts:  # pytest: nothing collected (e.g. a chapter without explorers)
         status = 0
-    return status, time.monotonic() - start, counts
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - used.ru_utime) + (after.ru_stime - used.ru_stime)
+    return status, time.monotonic() - start, counts, cpu
 
 
 def wait_for_system_packages(status: pathlib.Path, bound: float = SYSTEM_PACKAGES_BOUND) -> int:
@@ -215,18 +223,18 @@ def main(argv=None) -> int:
             wait_for_system_packages(waiting)
             waiting = None
         load = os.getloadavg()[0]
-        status, seconds, counts = run(tier, cmd, env)
-        rows.append((tier, status, seconds, counts, load))
+        status, seconds, counts, cpu = run(tier, cmd, env)
+        rows.append((tier, status, seconds, counts, load, cpu))
         if status != 0:
             failed_tiers.append(tier)
         for key in total:
             total[key] += counts.get(key, 0)
     print(f"\n=== summary (load: 1-minute average when the tier started; {os.cpu_count()} cores)")
-    for tier, status, seconds, counts, load in rows:
+    for tier, status, seconds, counts, load, cpu in rows:
         detail = ", ".join(f"{n} {k}" for k, n in counts.items())
         print(
             f"  {tier:10s} {'ok' if status == 0 else 'FAILED':7s} {seconds:7.1f} s"
-            f"   load {load:4.2f}   {detail}"
+            f"   CPU {cpu:7.1f} s   load {load:4.2f}   {detail}"
         )
     print(f"  {'total':10s} {'':7s} {time.monotonic() - wall:7.1f} s")
     failed = total["failed"] + total["error"]

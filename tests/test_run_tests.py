@@ -83,9 +83,9 @@ def test_every_tier_runs_and_the_summary_counts(tmp_path):
         str(tmp_path),
     ]
     quiet = {"PYTEST_DISABLE_PLUGIN_AUTOLOAD": "1"}  # the installed plugins are not needed here
-    status, seconds, counts = R.run("x", py + [str(ok)], quiet)
-    assert (status, counts) == (0, {"passed": 2}) and seconds > 0
-    status, _s, counts = R.run("y", py + [str(ok), str(bad)], quiet)
+    status, seconds, counts, cpu = R.run("x", py + [str(ok)], quiet)
+    assert (status, counts) == (0, {"passed": 2}) and seconds > 0 and cpu > 0
+    status, _s, counts, _cpu = R.run("y", py + [str(ok), str(bad)], quiet)
     assert status == 1 and counts == {"failed": 1, "passed": 2}
 
 
