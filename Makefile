@@ -57,14 +57,20 @@ lab: $(STAMP)
 
 # every tier, each timed; all run even when one fails, and the target fails if any failed
 # Chromium and bubblewrap are installed in the background while the environment is built and the
-# unit and notebook tiers run; run_tests.py waits for them before the grading and browser tiers
-SYSPKG := artifacts/system-packages.status
+# first tiers run, and so is .venv-book (only the book tier needs it); run_tests.py starts each
+# tier once what it needs is there, JOBS tiers at a time (the longest first; JOBS=1: one after
+# the other, output as it comes)
+SYSPKG  := artifacts/system-packages.status
+BOOKENV := artifacts/book-environment.status
+JOBS    ?= 2
 
 test:
-	@mkdir -p artifacts && rm -f $(SYSPKG) $(SYSPKG:.status=.log)
+	@mkdir -p artifacts && rm -f $(SYSPKG) $(SYSPKG:.status=.log) $(BOOKENV) $(BOOKENV:.status=.log)
 	$(PYTHON) tools/ensure_system_packages.py --status $(SYSPKG) > $(SYSPKG:.status=.log) 2>&1 &
-	$(MAKE) --no-print-directory $(STAMP) $(BOOK_STAMP)
-	$(PY) tools/run_tests.py --system-packages $(SYSPKG)
+	$(MAKE) --no-print-directory $(STAMP)
+	{ $(MAKE) --no-print-directory $(BOOK_STAMP) > $(BOOKENV:.status=.log) 2>&1; \
+	  echo $$? > $(BOOKENV).part; mv $(BOOKENV).part $(BOOKENV); } &
+	$(PY) tools/run_tests.py --jobs $(JOBS) --system-packages $(SYSPKG) --book-environment $(BOOKENV)
 
 quick: $(STAMP)
 	$(PY) tools/run_tests.py --quick

@@ -11,12 +11,13 @@ import pytest
 import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from property_support import examples
 
 from course_lib import bernstein as bn
 from course_lib import bezier as bz
 
-SETTINGS = settings(max_examples=40, deadline=None)
-FEW = settings(max_examples=15, deadline=None)
+SETTINGS = settings(max_examples=examples(40), deadline=None)
+FEW = settings(max_examples=examples(15), deadline=None)
 T = sympy.Symbol("t")
 
 EX22 = [[1, -2], [2, 1], [3, 1], [4, -1]]  # Bensid exemple 2.2

@@ -12,11 +12,12 @@ import pytest
 import sympy
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
+from property_support import examples
 
 from course_lib import bezier as bz
 
-SETTINGS = settings(max_examples=25, deadline=None)
-FEW = settings(max_examples=10, deadline=None)
+SETTINGS = settings(max_examples=examples(25), deadline=None)
+FEW = settings(max_examples=examples(10), deadline=None)
 R = sympy.Rational
 T = sympy.Symbol("t")
 

@@ -9,6 +9,7 @@ import pytest
 import sympy
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
+from property_support import examples
 from scipy.interpolate import BSpline
 
 from course_lib import Q
@@ -18,7 +19,9 @@ T = sympy.Symbol("t")
 R = sympy.Rational
 U41 = [1, 2, 4, 5, 7, 9, 11]  # Bensid exemple 4.1 and 5.1
 P51 = [[-4, -1], [-2, 1], [1, 3], [3, 1]]  # Bensid exemple 5.1
-SETTINGS = settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(
+    max_examples=examples(25), deadline=None, suppress_health_check=[HealthCheck.too_slow]
+)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -719,7 +722,7 @@ def _scipy_points(knots, d, k=50):
     return ts
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(curves(exact=False, max_degree=5, max_extra=8))
 def test_evaluate_matches_scipy(data):
     pts, knots, d = data
@@ -736,7 +739,7 @@ def test_evaluate_matches_scipy(data):
     assert np.allclose(bs.evaluate(pts, knots, d, ts), spline(ts), atol=1e-9)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(curves(exact=False, min_degree=1, max_degree=5, max_extra=8), st.sampled_from([1, 2]))
 def test_derivatives_match_scipy(data, r):
     pts, knots, d = data

@@ -10,11 +10,12 @@ import pytest
 import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from property_support import examples
 
 from course_lib import bezier as bz
 from course_lib import differencing as fd
 
-SETTINGS = settings(max_examples=30, deadline=None)
+SETTINGS = settings(max_examples=examples(30), deadline=None)
 R = sympy.Rational
 
 NOTES_VALUES = [1, 3, 2, 5, 4]  # f(t_i), ..., f(t_{i+4}) of the Notes example

@@ -30,6 +30,7 @@ import sympy
 from fuzz_cases import CASES, MODULES, NAMES, NON_FINITE_OK
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from property_support import examples
 
 # A hang guard on the process's own CPU time (not the clock), so the verdict does not depend on
 # what else the machine runs; far above the slowest legitimate call (a symbolic curvature, ~1 s).
@@ -443,7 +444,7 @@ FUZZED = sorted(name for name, (_, _, kinds) in CASES.items() if kinds)
 
 @pytest.mark.parametrize("name", FUZZED)
 @settings(
-    max_examples=int(os.environ.get("FUZZ_EXAMPLES", "12")),
+    max_examples=examples(int(os.environ.get("FUZZ_EXAMPLES", "12"))),
     deadline=None,
     database=None,
     suppress_health_check=list(HealthCheck),

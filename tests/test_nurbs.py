@@ -9,6 +9,7 @@ import pytest
 import sympy
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from property_support import examples
 from scipy.interpolate import BSpline
 
 from course_lib import Q, nurbs
@@ -16,7 +17,9 @@ from course_lib import bspline as bs
 
 T = sympy.Symbol("t")
 R = sympy.Rational
-SETTINGS = settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(
+    max_examples=examples(20), deadline=None, suppress_health_check=[HealthCheck.too_slow]
+)
 
 # Bensid exemple 6.2
 U62 = Q(["1.2", "1.4", "1.5", "2.0", "2.4", "3.1", "5.0", "6.4", "7.3"])

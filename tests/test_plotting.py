@@ -15,6 +15,7 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from matplotlib.figure import Figure
+from property_support import examples
 
 from course_lib import Q, bezier, bspline, nurbs, plotting, rational
 
@@ -127,7 +128,7 @@ def test_basis_samples_partition_of_unity_on_the_domain_only():
             )
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=examples(30), deadline=None)
 @given(st.integers(0, 4), st.lists(st.integers(0, 6), min_size=2, max_size=10))
 def test_basis_samples_equal_basis_all_everywhere(degree, knots):
     knots = sorted(knots)
@@ -211,7 +212,7 @@ def test_curvature_comb_rejects_space_curves():
         plotting.curvature_comb([[0, 0, 0], [1, 1, 1]], [0.5], 1)
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=examples(25), deadline=None)
 @given(
     st.lists(st.tuples(st.integers(-20, 20), st.integers(-20, 20)), min_size=3, max_size=6),
     st.fractions(min_value=Fraction(1, 10), max_value=Fraction(9, 10), max_denominator=20),

@@ -11,12 +11,13 @@ import pytest
 import sympy
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
+from property_support import examples
 
 from course_lib import Q
 from course_lib import rational as R
 
-SETTINGS = settings(max_examples=20, deadline=None)
-FEW = settings(max_examples=12, deadline=None)
+SETTINGS = settings(max_examples=examples(20), deadline=None)
+FEW = settings(max_examples=examples(12), deadline=None)
 
 QUARTER = ([[1, 0], [1, 1], [0, 1]], [1, 1, 2])  # Bensid exemple 3.2
 T = sympy.Symbol("t", real=True)

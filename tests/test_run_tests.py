@@ -63,6 +63,9 @@ def test_the_real_chapters_and_a_chapter_option():
 def test_every_tier_runs_and_the_summary_counts(tmp_path):
     quick = dict((t, a) for t, a, _e in R.commands(["lint", "unit"], quick=True))
     assert "not slow" in " ".join(quick["unit"]) and "-n" in quick["unit"]
+    envs = {t: e for t, _a, e in R.commands(["unit"], quick=True)}
+    assert envs["unit"] == {"COURSE_QUICK": "1"}  # fewer property examples
+    assert {t: e for t, _a, e in R.commands(["unit"])}["unit"] == {}  # make test: all of them
     assert R.TIERS[0] == "lint" and "ruff" in " ".join(quick["lint"])  # style errors fail first
     full = [t for t, _a, _e in R.commands(R.TIERS)]
     assert full == ["lint", "unit", "notebooks", "grading", "browser", "book", "hub"]
@@ -122,3 +125,68 @@ def test_system_packages_status_file(tmp_path):
     assert status.read_text() == "1\n" and not (tmp_path / "st.tmp").exists()
     bad = subprocess.run([sys.executable, str(script), "--nope"], capture_output=True, text=True)
     assert bad.returncode == 2 and "usage" in bad.stderr
+
+
+def test_tiers_side_by_side_wait_for_what_they_need(tmp_path, capsys):
+    """With --jobs 2, two tiers run at once, a tier waits for the status file it needs, each
+    tier's output is kept in its own log and printed whole, and each is timed and measured."""
+    status = tmp_path / "system-packages.status"
+    slow = tmp_path / "slow.py"
+    slow.write_text(
+        "import pathlib, sys, time\n"
+        "print('slow tier begins', flush=True)\n"
+        "time.sleep(0.5)\n"
+        f"pathlib.Path({str(status)!r}).write_text('0\\n')\n"
+        "sum(range(3 * 10**6))\n"
+        "print('1 passed in 0.6s')\n"
+    )
+    waiting = tmp_path / "waiting.py"
+    waiting.write_text(
+        f"import pathlib, sys\nassert pathlib.Path({str(status)!r}).exists()\n"
+        "print('1 failed, 2 passed in 0.1s')\nsys.exit(1)\n"
+    )
+    planned = [
+        ("waiting", [sys.executable, str(waiting)], {}),
+        ("slow", [sys.executable, str(slow)], {}),
+    ]
+    rows = R.run_side_by_side(planned, 2, {"waiting": [status]}, tmp_path / "logs", bound=60)
+    assert [r[0] for r in rows] == ["waiting", "slow"]
+    (w, w_status, w_seconds, w_counts, _l, w_cpu), (s, s_status, _s, s_counts, _l2, s_cpu) = rows
+    assert (w_status, w_counts) == (1, {"failed": 1, "passed": 2})
+    assert (s_status, s_counts) == (0, {"passed": 1})
+    assert s_cpu > w_cpu >= 0 and w_seconds > 0
+    out = capsys.readouterr().out
+    # the waiting tier started only once the slow tier had written the status
+    assert out.index("--- slow: started") < out.index("--- waiting: started")
+    assert (
+        "slow tier begins" in out
+        and "slow tier begins" in (tmp_path / "logs/slow.log").read_text()
+    )
+    assert "--- waiting: FAILED" in out and "--- slow: ok" in out
+
+
+def test_a_status_that_never_comes_lets_the_tier_run_and_report(tmp_path, capsys):
+    never = tmp_path / "never.status"
+    ok = [sys.executable, "-c", "print('1 passed in 0.0s')"]
+    rows = R.run_side_by_side([("t", ok, {})], 2, {"t": [never]}, tmp_path / "logs", bound=0.3)
+    assert rows[0][1] == 0 and rows[0][3] == {"passed": 1}
+    assert "never: no status after" in capsys.readouterr().out
+
+
+def test_jobs_must_be_positive(capsys):
+    with pytest.raises(SystemExit):
+        R.main(["--jobs", "0", "lint"])
+    assert "--jobs must be a whole number of at least 1; got 0" in capsys.readouterr().err
+
+
+def test_quick_runs_draw_fewer_property_examples(monkeypatch):
+    import property_support
+
+    assert property_support.examples(25) == (5 if property_support.QUICK else 25)
+    monkeypatch.setattr(property_support, "QUICK", True)
+    assert [property_support.examples(n) for n in (1, 12, 40)] == [1, 3, 8]
+    monkeypatch.setattr(property_support, "QUICK", False)
+    assert property_support.examples(12) == 12
+    for bad in (0, -3, 2.5, True, "9"):
+        with pytest.raises(ValueError, match="positive whole number"):
+            property_support.examples(bad)
