@@ -62,7 +62,7 @@ lab: $(STAMP)
 # the other, output as it comes)
 SYSPKG  := artifacts/system-packages.status
 BOOKENV := artifacts/book-environment.status
-JOBS    ?= 2
+JOBS    ?= 3
 
 test:
 	@mkdir -p artifacts && rm -f $(SYSPKG) $(SYSPKG:.status=.log) $(BOOKENV) $(BOOKENV:.status=.log)

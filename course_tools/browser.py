@@ -28,6 +28,7 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 import urllib.error
 import urllib.request
@@ -249,15 +250,20 @@ class JupyterLab:
         self.port = None
         self.proc = None
         self.log_path = self.work_dir / "jupyterlab.log"
+        self.runtime_dir = None
 
     def _environment(self):
         env = dict(os.environ)
-        for name in ("config", "data", "runtime", "ipython", "settings", "workspaces"):
+        for name in ("config", "data", "ipython", "settings", "workspaces"):
             (self.work_dir / name).mkdir(parents=True, exist_ok=True)
+        # the kernels' local sockets live in the runtime folder, and a socket's path may not be
+        # longer than 107 bytes: a short folder of its own, whatever the depth of work_dir
+        if self.runtime_dir is None:
+            self.runtime_dir = pathlib.Path(tempfile.mkdtemp(prefix="lab-"))
         env.update(
             JUPYTER_CONFIG_DIR=str(self.work_dir / "config"),
             JUPYTER_DATA_DIR=str(self.work_dir / "data"),
-            JUPYTER_RUNTIME_DIR=str(self.work_dir / "runtime"),
+            JUPYTER_RUNTIME_DIR=str(self.runtime_dir),
             IPYTHONDIR=str(self.work_dir / "ipython"),
             PYDEVD_DISABLE_FILE_VALIDATION="1",
             JUPYTER_PLATFORM_DIRS="1",
@@ -307,9 +313,9 @@ class JupyterLab:
         )
 
     def start(self, timeout=180, attempts=3):
-        env = self._environment()
         last = ""
         for _ in range(attempts):
+            env = self._environment()  # again after a failed attempt (stop() removed its runtime)
             port = free_port()
             log = open(self.log_path, "ab")
             self.proc = subprocess.Popen(
@@ -415,6 +421,9 @@ class JupyterLab:
                     self.proc.kill()
                 self.proc.wait(timeout=10)
         self.proc = None
+        if self.runtime_dir is not None:
+            shutil.rmtree(self.runtime_dir, ignore_errors=True)
+            self.runtime_dir = None
 
 
 # ----------------------------------------------------------------------------------------------

@@ -5,7 +5,7 @@
     python tools/run_tests.py unit               # some tiers: unit, notebooks, grading, browser
     python tools/run_tests.py --quick            # the fast unit tests only (`make quick`)
     python tools/run_tests.py --chapter 05       # one chapter: notebook, exercises, explorers
-    python tools/run_tests.py --jobs 2           # two tiers at a time (what `make test` runs)
+    python tools/run_tests.py --jobs 3           # three tiers at a time (what `make test` runs)
 
 The tiers:
 
@@ -24,7 +24,7 @@ The tiers:
 
 Every tier runs even when an earlier one fails; the exit status is 1 if any failed. The summary
 gives each tier's time, its CPU time and the machine's load, and ends with one line
-``N passed, N failed`` over all tiers. ``--jobs 2`` (what ``make test`` runs) runs two tiers at a
+``N passed, N failed`` over all tiers. ``--jobs 3`` (what ``make test`` runs) runs three tiers at a
 time, the longest first, each starting once what it needs is installed (``--system-packages``,
 ``--book-environment``); each tier's output is then kept in ``artifacts/tiers/<tier>.log`` and
 printed whole when the tier ends. No tier's verdict depends on what runs beside it.
@@ -50,7 +50,7 @@ TIERS = ("lint", "unit", "notebooks", "grading", "browser", "book", "hub")
 NEEDS_SYSTEM_PACKAGES = ("grading", "browser", "book", "hub")  # bubblewrap, Chromium, Node
 # side by side (--jobs 2 or more), a free place goes to the first of these that can start: the
 # longest first, so that the short ones fill the end
-PRIORITY = ("lint", "unit", "browser", "grading", "hub", "notebooks", "book")
+PRIORITY = ("lint", "grading", "unit", "browser", "hub", "notebooks", "book")
 SYSTEM_PACKAGES_BOUND = 1800  # seconds to wait for apt-get, far above what a slow mirror takes
 WORKERS = str(max(1, min(os.cpu_count() or 1, 4)))
 SUMMARY = re.compile(r"(\d+) (passed|failed|errors?|skipped|deselected|xfailed|xpassed)")
@@ -125,7 +125,17 @@ def commands(tiers, quick=False, chapter=None):
             out.append((tier, py + ["-m", "grading", *files], env))
         elif tier == "browser":
             env = {"BROWSER_CHAPTERS": chapter} if chapter else {}
-            argv = py + ["-m", "browser", "tests/test_browser.py"]
+            # three workers, each its own JupyterLab and Chromium: the demo page, and the chapters
+            # in two halves (tests/test_browser.py); the tier mostly waits, so they overlap
+            argv = py + [
+                "-n",
+                "3",
+                "--dist",
+                "loadgroup",
+                "-m",
+                "browser",
+                "tests/test_browser.py",
+            ]
             if chapter:
                 argv += ["-k", "chapter_notebook_explorers or console or configuration"]
             out.append((tier, argv, env))

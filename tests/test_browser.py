@@ -1,9 +1,10 @@
 """The explorers in a real browser: JupyterLab driven through Chromium with Playwright.
 
-The module starts one JupyterLab server (free localhost port, random token, isolated configuration,
-root directory a temporary copy of the notebooks) and one Chromium page, opens
-``tests/data/explorers_demo.ipynb`` and every chapter notebook ``solutions/NN_*/NN_*.ipynb`` that
-uses ``course_lib.widgets`` in turn, runs all cells and checks:
+Each pytest process running the module (the tier uses three xdist workers, see ``DEMO`` and
+``CHAPTER_GROUPS``) starts one JupyterLab server (free localhost port, random token, isolated
+configuration, root directory a temporary copy of the notebooks) and one Chromium page, opens
+``tests/data/explorers_demo.ipynb`` or its share of the chapter notebooks
+``solutions/NN_*/NN_*.ipynb`` that use ``course_lib.widgets`` in turn, runs their cells and checks:
 
 * no cell has error or stderr output, and the browser console has no error (except the benign
 messages
@@ -60,6 +61,12 @@ KINDS = [
     "nurbs",
 ]
 VIEWPORT = {"width": 1500, "height": 1100}
+
+# The tier runs on three pytest-xdist workers (``--dist loadgroup``), each with its own JupyterLab
+# server, Chromium and page: one for the demo page, two sharing the chapters (every other one).
+# The tier waits on the browser and the kernels far more than it computes, so the three overlap.
+DEMO = pytest.mark.xdist_group("demo")
+CHAPTER_GROUPS = ("chapters-1", "chapters-2")
 
 
 # ----------------------------------------------------------------------------------------------
@@ -245,6 +252,7 @@ def test_chapter_discovery(tmp_path):
     assert B.explorer_cells(tmp_path / "n.ipynb") == [0, 2, 4]
 
 
+@DEMO
 def test_course_lab_configuration_is_in_effect(demo):
     """The JupyterLab of the course's environment runs without the plugins
     tools/configure_lab.py turns
@@ -258,6 +266,7 @@ def test_course_lab_configuration_is_in_effect(demo):
     )
 
 
+@DEMO
 def test_kernels_talk_to_jupyterlab_over_local_sockets(demo, lab):
     """tools/configure_lab.py starts the kernels over local sockets (no TCP port another user could
     listen to), so ipykernel has no reason for its plain-text warning."""
@@ -269,10 +278,12 @@ def test_kernels_talk_to_jupyterlab_over_local_sockets(demo, lab):
     assert "without encryption" not in lab.log()
 
 
+@DEMO
 def test_demo_notebook_runs_without_errors(demo):
     demo.check_executed()
 
 
+@DEMO
 def test_demo_renders_every_explorer(demo):
     assert sorted(e["kind"] for e in demo.explorers) == sorted(KINDS)
     _check_rendered(demo)
@@ -286,6 +297,7 @@ def _check_drag_moved(before, after, handle):
     )
 
 
+@DEMO
 @pytest.mark.parametrize("kind", KINDS)
 def test_explorer_reacts_to_slider_play_and_drag(demo, kind):
     explorer = [e for e in demo.explorers if e["kind"] == kind][0]
@@ -327,6 +339,7 @@ def test_explorer_reacts_to_slider_play_and_drag(demo, kind):
     _check_drag_moved(after, demo.current(explorer), handle)
 
 
+@DEMO
 def test_keyboard_moves_a_handle_of_every_explorer(demo):
     """Tab selects a control point (or knot) in the figure, the arrow keys move it: exactly that
     handle moves in the kernel, to the right, and the readout and the picture change."""
@@ -353,6 +366,7 @@ def test_keyboard_moves_a_handle_of_every_explorer(demo):
         demo.shot(explorer, "4-keys")
 
 
+@DEMO
 def test_the_dragged_handle_moves_before_the_kernel_answers(demo):
     """The page moves the handle under the pointer at once: with the kernel busy (sleeping), a
     drag still changes the picture; the kernel's answer follows when it is free."""
@@ -380,6 +394,7 @@ def test_the_dragged_handle_moves_before_the_kernel_answers(demo):
     _check_drag_moved(before, demo.current(explorer), h)
 
 
+@DEMO
 def test_slider_follows_the_mouse_too(demo):
     explorer = [e for e in demo.explorers if e["kind"] == "casteljau"][0]
     canvas, readout = demo.canvas(explorer), demo.readout(explorer)
@@ -398,7 +413,14 @@ CHAPTERS = B.select_chapters(B.chapter_notebooks(), os.environ.get("BROWSER_CHAP
 
 @pytest.mark.parametrize(
     "chapter",
-    [pytest.param(p, id=p.stem) for p in CHAPTERS]
+    [
+        pytest.param(
+            p,
+            id=p.stem,
+            marks=pytest.mark.xdist_group(CHAPTER_GROUPS[k % len(CHAPTER_GROUPS)]),
+        )
+        for k, p in enumerate(CHAPTERS)
+    ]
     or [
         pytest.param(
             None,
@@ -436,9 +458,13 @@ def test_chapter_notebook_explorers(page, lab, chapter):
         _check_drag_moved(before, session.current(explorer), handle)
 
 
-def test_browser_console_has_no_errors(page, lab):
-    """Runs last: every console error seen during the whole module, except the listed benign
-    ones."""
+@pytest.mark.parametrize(
+    "group",
+    [pytest.param(g, marks=pytest.mark.xdist_group(g)) for g in ("demo", *CHAPTER_GROUPS)],
+)
+def test_browser_console_has_no_errors(page, lab, group):
+    """Runs last in each worker: every console error its page saw, except the listed benign
+    ones (run without workers, each of these sees the whole module's)."""
     log = lab.log()
     errors = [(k, t, u) for k, t, u in CONSOLE if not B.is_benign(t, u, log)]
     assert errors == [], "errors in the browser console:\n" + "\n".join(
