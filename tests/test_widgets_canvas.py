@@ -183,3 +183,79 @@ def test_a_malformed_page_message_is_ignored(monkeypatch):
     page(e, type="key", name="points", index="one", dx=1, dy=0)
     page(e, type="down", x="left", y=3)
     assert np.all(e.points == P) and out == [{"type": "ack"}]
+
+
+def drawn_pieces(items, verts, codes):
+    """What a scene draws, independent of how records were merged: each subpath with its style,
+    each marker with its positions, each text."""
+    out = []
+    for item in items:
+        style = json.dumps({k: v for k, v in item.items() if k not in ("o", "n", "mo", "mn")})
+        if item["t"] == "p":
+            sub = []
+            for k in range(item["o"], item["o"] + item["n"]):
+                if codes[k] == 1 and sub:
+                    out.append((style, tuple(sub)))
+                    sub = []
+                sub.append((int(codes[k]), *np.round(verts[k].astype(float), 3)))
+            out.append((style, tuple(sub)))
+        elif item["t"] == "m":
+            marker = np.round(verts[item["mo"] : item["mo"] + item["mn"]].astype(float), 3)
+            where = np.round(verts[item["o"] : item["o"] + item["n"]].astype(float), 3)
+            out.append((style, marker.tobytes(), where.tobytes()))
+        else:
+            out.append(style)
+    return out
+
+
+@pytest.mark.parametrize("kind", list(MAKERS))
+def test_a_scene_from_kept_layers_draws_what_a_fresh_one_draws(kind):
+    """While a handle is dragged and Play runs, the unchanged artists are replayed from the layer
+    cache; what the scene draws is the same as when the whole figure is recorded."""
+    from matplotlib.backend_bases import MouseEvent
+
+    e = MAKERS[kind]()
+    if "snap" in e.state():
+        e.update(snap=False)
+    _name, ax, pts, horizontal = e._handles()[0]
+    pts = np.asarray(pts, dtype=float)
+    index = len(pts) // 2 if kind == "basis" else (1 if len(pts) > 2 else 0)
+    x, y = ax.transData.transform(pts[index])
+
+    def mouse(name, px, py):
+        e.canvas.callbacks.process(name, MouseEvent(name, e.canvas, px, py, button=1))
+
+    def same():
+        kept = drawn_pieces(*C.record_scene(e.fig, e.canvas.layers))
+        fresh = drawn_pieces(*C.record_scene(e.fig))
+        return kept == fresh
+
+    assert same()
+    mouse("button_press_event", x, y)
+    for k in range(6):
+        mouse("motion_notify_event", x + 5 * k, y - (0 if horizontal else 4 * k))
+        assert same(), f"dragged frame {k}"
+    mouse("button_release_event", x, y)
+    assert same()
+    if "play" in e.controls:
+        for f in (0.1, 0.5, 0.9):
+            e._play_to(f)
+            assert same(), f"played to {f}"
+    assert e.canvas.layers.hits > e.canvas.layers.misses > 0
+
+
+def test_a_changed_artist_or_view_is_recorded_again():
+    e = W.casteljau_explorer()
+    layers = e.canvas.layers
+    C.record_scene(e.fig, layers)
+    misses = layers.misses
+    C.record_scene(e.fig, layers)
+    assert layers.misses == misses, "nothing changed: every layer replayed"
+    e.artists["polygon"].set_color("red")
+    C.record_scene(e.fig, layers)
+    assert layers.misses == misses + 1
+    e.ax.set_xlim(-10, 10)
+    C.record_scene(e.fig, layers)
+    assert layers.misses > misses + 2, "new view limits place every artist of the axes anew"
+    with pytest.raises(TypeError, match="cache must be a LayerCache or None; got dict"):
+        C.record_scene(e.fig, {})

@@ -63,6 +63,7 @@ def _renderer_class():
             self._count = 0
             self._last_key = None
             self._clips = {}
+            self.layer_cache = None  # the LayerCache of the scene being recorded, if any
 
         # -- what matplotlib asks of a renderer ------------------------------------------------
         def flipy(self):
@@ -315,6 +316,29 @@ def _renderer_class():
             )
             self._last_key = None
 
+        # -- layers: one artist's records, kept while the artist does not change ---------------
+        def begin_layer(self):
+            """Start recording one artist (its records are not merged with the previous ones)."""
+            self._last_key = None
+            return len(self.items), len(self._verts), self._count
+
+        def end_layer(self, mark):
+            """The records since ``mark`` (from :meth:`begin_layer`), offsets relative to the
+            layer's first vertex: ``(items, vertex arrays, code arrays, vertex count)``."""
+            i0, a0, c0 = mark
+            self._last_key = None
+            items = [_rebase(item, -c0) for item in self.items[i0:]]
+            return items, self._verts[a0:], self._codes[a0:], self._count - c0
+
+        def replay_layer(self, layer):
+            """Record a layer kept from an earlier scene again."""
+            items, verts, codes, count = layer
+            self._last_key = None
+            self.items.extend(_rebase(item, self._count) for item in items)
+            self._verts.extend(verts)
+            self._codes.extend(codes)
+            self._count += count
+
         def arrays(self):
             if not self._verts:
                 return np.zeros((0, 2), np.float32), np.zeros(0, np.uint8)
@@ -323,20 +347,129 @@ def _renderer_class():
     return SceneRenderer
 
 
+def _rebase(item, shift):
+    """A copy of a record with its vertex offsets moved by ``shift``."""
+    out = dict(item)
+    if "o" in out:
+        out["o"] += shift
+    if "mo" in out:
+        out["mo"] += shift
+    return out
+
+
 _RENDERER = None
 
 
-def record_scene(figure):
-    """The figure's drawing calls: ``(items, verts, codes)`` (see the module's docstring)."""
+class LayerCache:
+    """The records of each artist of a figure, kept from one scene to the next while the artist
+    does not change, so that a frame in which one handle moves records only what moved.
+
+    An artist's layer is recorded again when the artist has been changed since (any property
+    change of a matplotlib artist marks it *stale*; the cache hooks the artist's stale callback)
+    or when what places it on the canvas has changed: the figure's size and resolution, and for
+    an artist of axes their box, view limits and scales. ``hits`` and ``misses`` count the layers
+    replayed and recorded.
+    """
+
+    def __init__(self):
+        self.layers = {}  # id(artist) -> (placement key, layer)
+        self.dirty = set()  # ids of the artists changed since their layer was recorded
+        self.hooked = {}  # id(artist) -> artist (kept alive: the ids stay unique)
+        self.hits = 0
+        self.misses = 0
+
+    def clear(self):
+        """Forget every layer (the next scene records the whole figure)."""
+        self.layers.clear()
+
+    def hook(self, artist):
+        """Route the drawing of ``artist`` through the cache (once per artist)."""
+        key = id(artist)
+        if key in self.hooked:
+            return
+        self.hooked[key] = artist
+        cache = self
+        draw = type(artist).draw
+
+        def cached_draw(renderer, *args, **kwargs):
+            if getattr(renderer, "layer_cache", None) is not cache or args or kwargs:
+                return draw(artist, renderer, *args, **kwargs)
+            cache.draw(artist, draw, renderer)
+
+        artist.draw = cached_draw
+        previous = artist.stale_callback
+
+        def stale_callback(a, value, _previous=previous):
+            cache.dirty.add(key)
+            if _previous is not None:
+                _previous(a, value)
+
+        artist.stale_callback = stale_callback
+        self.dirty.add(key)
+
+    @staticmethod
+    def placement(artist):
+        """What places ``artist`` on the canvas besides its own properties."""
+        fig = artist.get_figure(root=True) if hasattr(artist, "get_figure") else artist.figure
+        parts = [] if fig is None else [tuple(fig.bbox.bounds), fig.dpi]
+        ax = artist.axes
+        if ax is not None:
+            parts += [
+                tuple(ax.bbox.bounds),
+                tuple(ax.viewLim.bounds),
+                ax.get_xscale(),
+                ax.get_yscale(),
+            ]
+        parts.append(bool(artist.get_visible()))
+        return tuple(parts)
+
+    def draw(self, artist, draw, renderer):
+        key = id(artist)
+        place = self.placement(artist)
+        kept = self.layers.get(key)
+        if kept is not None and key not in self.dirty and kept[0] == place:
+            self.hits += 1
+            renderer.replay_layer(kept[1])
+            return
+        self.misses += 1
+        mark = renderer.begin_layer()
+        draw(artist, renderer)
+        # after the draw: what an artist sets while drawing (a scatter its marker sizes for the
+        # resolution) is part of what was recorded
+        self.dirty.discard(key)
+        self.layers[key] = (place, renderer.end_layer(mark))
+
+
+def _hook_figure(figure, cache):
+    """Hook every artist drawn directly by the figure or by one of its axes."""
+    for child in figure.get_children():
+        if child in figure.axes:
+            for a in child.get_children():
+                cache.hook(a)
+        else:
+            cache.hook(child)
+
+
+def record_scene(figure, cache=None):
+    """The figure's drawing calls: ``(items, verts, codes)`` (see the module's docstring).
+
+    ``cache``: a :class:`LayerCache` kept with the figure; the artists that have not changed since
+    the previous scene are then replayed from it rather than drawn again.
+    """
     from matplotlib.figure import Figure
 
     if not isinstance(figure, Figure):
         raise TypeError(f"record_scene needs a matplotlib Figure; got {type(figure).__name__}.")
+    if cache is not None and not isinstance(cache, LayerCache):
+        raise TypeError(f"cache must be a LayerCache or None; got {type(cache).__name__}.")
     global _RENDERER
     if _RENDERER is None:
         _RENDERER = _renderer_class()
     width, height = figure.bbox.width, figure.bbox.height
     renderer = _RENDERER(width, height, figure.dpi)
+    renderer.layer_cache = cache
+    if cache is not None:
+        _hook_figure(figure, cache)
     figure.draw(renderer)
     verts, codes = renderer.arrays()
     return renderer.items, verts, codes
@@ -383,11 +516,12 @@ def scene_canvas_class():
             self.last_frame_bytes = 0
             self._force_full = False
             self._answered = False
+            self.layers = LayerCache()  # the artists' records, kept while they do not change
             self.on_msg(self._on_page_message)
 
         # -- frames ----------------------------------------------------------------------------
         def draw(self, *args, **kwargs):
-            items, verts, codes = record_scene(self.figure)
+            items, verts, codes = record_scene(self.figure, self.layers)
             width, height = self.figure.bbox.width, self.figure.bbox.height
             handles = self.handles() if self.handles is not None else []
             head = json.dumps(
