@@ -4,6 +4,7 @@ dragging, reset and error messages, for every explorer."""
 
 from __future__ import annotations
 
+import json
 import re
 
 import matplotlib
@@ -71,23 +72,57 @@ def test_play_moves_the_explorer(kind):
 
 
 @pytest.mark.parametrize("kind", ["casteljau", "deboor", "weights"])
-def test_play_is_timed_by_the_kernel(kind):
+def test_play_frames_are_asked_for_by_the_page(kind, monkeypatch):
     e = MAKERS[kind]()
+    out = []
+    monkeypatch.setattr(e.canvas, "send", lambda content, buffers=None: out.append(content))
     play = e.controls["play"]
     assert play.interval >= 10**9, "the front end must not step the Play widget itself"
+    frames = e.canvas.frames_sent
     play.playing = True
-    assert e._play_timer is not None and e._animating and e._playing
-    assert e._play_timer.interval == e._frame_interval <= 50
+    assert e._animating and e._playing and e.canvas.playing
+    frames = e.canvas.frames_sent  # one if the first step shows something new
+    # the page asks for the next frame: Play is where its clock says, one step per interval
+    clock, k0 = e._play_clock
+    monkeypatch.setattr(W.base.time, "perf_counter", lambda: clock + 10 * e._frame_interval / 1e3)
     state0 = e.state()
-    k = play.value
-    e._tick()
+    e.canvas._on_page_message(e.canvas, {"type": "next"}, [])
     state1 = e.state()
-    assert play.value == k + 1 and not all(same_value(state0[n], state1[n]) for n in state0)
-    play.value = play.max
-    e._tick()
-    assert play.value == play.min, "Play repeats: after the last step comes the first"
+    assert e.canvas.frames_sent == frames + 1
+    assert json.loads(e.canvas.scene)["a"] == "next", "the scene says what it answers"
+    assert not all(same_value(state0[n], state1[n]) for n in state0)
+    assert e._play_fraction() == pytest.approx((k0 + 10) / play.max, abs=0.02)
+    # the same instant again: nothing new to show, the request is acknowledged
+    e.canvas._on_page_message(e.canvas, {"type": "next"}, [])
+    assert e.canvas.frames_sent == frames + 1 and out[-1] == {"type": "ack", "of": "next"}
     play.playing = False
-    assert not e._animating and not e._playing
+    assert not e._animating and not e._playing and not e.canvas.playing
+    e.canvas._on_page_message(e.canvas, {"type": "next"}, [])
+    assert out[-1] == {"type": "ack", "of": "next"}, "a late request after Stop is answered"
+
+
+def test_play_position_and_grid():
+    from course_lib.widgets.values import play_grid, play_position
+
+    assert play_position(0, 0.0, 33, 0, 100) == (0.0, False)
+    assert play_position(10, 0.33, 33, 0, 100) == (pytest.approx(20.0), False)
+    # after the last step comes the first, then on
+    assert play_position(100, 0.033, 33, 0, 100)[0] == pytest.approx(0.0, abs=1e-9)
+    assert play_position(100, 0.066, 33, 0, 100)[0] == pytest.approx(1.0)
+    assert play_position(95, 1.0, 33, 0, 100, repeat=False) == (100.0, True)
+    assert play_grid(0.01, 2.0, 100) == 0.01, "a frame at twice Play's rate moves 0.01"
+    assert play_grid(0.01, 1.0, 100) == 0.005
+    assert play_grid(0.005, 1.0, 200) == 0.0025
+    with pytest.raises(TypeError, match="elapsed must be a finite number; got 'x'"):
+        play_position(0, "x", 33, 0, 100)
+    with pytest.raises(ValueError, match="lo < hi; got 5 and 5"):
+        play_position(0, 0.1, 33, 5, 5)
+    with pytest.raises(ValueError, match="interval > 0; got elapsed=0.1, interval=0"):
+        play_position(0, 0.1, 0, 0, 100)
+    with pytest.raises(ValueError, match="step must be a positive number; got 0"):
+        play_grid(0, 1.0, 100)
+    with pytest.raises(ValueError, match="steps must be a positive integer; got 0"):
+        play_grid(0.01, 1.0, 0)
 
 
 def test_frames_are_pushed_at_most_every_min_frame_while_animating(monkeypatch):

@@ -121,7 +121,7 @@ def test_a_move_that_draws_nothing_is_acknowledged(monkeypatch):
     page(e, type="down", x=h["x"], y=h["y"])
     frames = e.canvas.frames_sent
     page(e, type="move", x=h["x"] + 0.5, y=h["y"])  # on the same grid point
-    assert e.canvas.frames_sent == frames and out == [{"type": "ack"}]
+    assert e.canvas.frames_sent == frames and out == [{"type": "ack", "of": "move"}]
     page(e, type="up", x=h["x"] + 0.5, y=h["y"])
 
 
@@ -158,7 +158,7 @@ def test_a_key_for_an_unknown_handle_changes_nothing(monkeypatch):
     page(e, type="key", name="points", index=99, dx=1, dy=0)
     page(e, type="key", name="nope", index=0, dx=1, dy=0)
     page(e, type="nonsense")
-    assert np.all(e.points == P) and out == [{"type": "ack"}, {"type": "ack"}]
+    assert np.all(e.points == P) and out == [{"type": "ack", "of": "key"}] * 2
 
 
 def test_the_front_end_ships_with_the_package():
@@ -182,7 +182,7 @@ def test_a_malformed_page_message_is_ignored(monkeypatch):
     P = e.points.copy()
     page(e, type="key", name="points", index="one", dx=1, dy=0)
     page(e, type="down", x="left", y=3)
-    assert np.all(e.points == P) and out == [{"type": "ack"}]
+    assert np.all(e.points == P) and out == [{"type": "ack", "of": "key"}]
 
 
 def drawn_pieces(items, verts, codes):

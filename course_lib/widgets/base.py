@@ -20,6 +20,8 @@ from .values import (
     as_bool,
     as_planar,
     copy_state,
+    play_grid,
+    play_position,
     same_value,
     slider_decimal,
     slider_digits,
@@ -29,12 +31,12 @@ from .values import (
 
 PICK_RADIUS = 12  # CSS pixels around a handle that start a drag
 # while playing or dragging, at most one frame per MIN_FRAME_S is drawn; 0: every one (the page
-# sends the next mouse move when the kernel has answered the previous one, and Play's timer sets
-# its own pace, so nothing needs holding back)
+# sends the next mouse move when the kernel has answered the previous one, and asks for Play's
+# frames with at most two unanswered, so nothing needs holding back)
 MIN_FRAME_S = 0.0
 # ... and the readout and the controls are refreshed at most every 0.2 s (always at the end)
 READOUT_S = 0.2
-_NEVER_MS = 10**9  # the Play widget's own step interval: never (the kernel times the frames)
+_NEVER_MS = 10**9  # the Play widget's own step interval: never (the page asks for the frames)
 CURVE_SAMPLES = 200
 
 
@@ -72,7 +74,8 @@ class Explorer:
         self._drag = None
         self._animating = False  # a drag or Play is running: frames are drawn at once
         self._playing = False
-        self._play_timer = None
+        self._play_clock = None  # (perf_counter, Play position) when Play started
+        self._stepping = False  # a Play step is being applied
         self._pending_frame = None
         self._last_frame = 0.0
         self._readout_pending = None
@@ -94,6 +97,7 @@ class Explorer:
         self.fig, self.canvas = new_scene_canvas(self.figsize)
         self.canvas.handles = self.control_positions
         self.canvas.on_key = self._on_key
+        self.canvas.on_next = self._tick
         self.artists = {}
         self.controls = {}
         self._grids = {}
@@ -190,9 +194,10 @@ class Explorer:
             new[k] = self._normalize(k, v, {**new, **changes})
         new = self._adjust(new, set(changes))
         moved = {k for k in new if not same_value(new[k], self._state[k])}
-        if not moved and self._drag is not None:
+        if not moved and (self._drag is not None or self._stepping):
             # a mouse move that leaves the dragged handle where it was (on the same grid point
-            # while snapping): the frame would be the one already shown
+            # while snapping), or a Play step that shows the value already shown: the frame
+            # would be the one already shown
             return self
         changed = moved | set(changes)
         derived = self._compute(new, changed)
@@ -233,10 +238,9 @@ class Explorer:
     def close(self):
         """Close the widgets and forget the explorer."""
         _live.pop(self._uid, None)
-        for timer in (self._play_timer, self._pending_frame):
-            if timer is not None:
-                timer.stop()
-        self._play_timer = self._pending_frame = None
+        if self._pending_frame is not None:
+            self._pending_frame.stop()
+        self._pending_frame = None
 
         def close(w):
             for child in getattr(w, "children", ()):
@@ -381,11 +385,13 @@ class Explorer:
         return c
 
     def _play(self, steps=None, interval=None):
-        """The Play control. Its buttons start and stop the animation, but the frames are timed
-        here, in the kernel: a Play widget stepping itself waits for the kernel to acknowledge each
-        step before it sends the next, which caps the animation at the round-trip rate (about 15
-        steps per second
-        in JupyterLab on a small machine)."""
+        """The Play control. Its buttons start and stop the animation, but the frames are asked
+        for by the page: while Play runs, the canvas asks for the next frame at each display frame
+        (with at most two requests unanswered, so the kernel never computes frames nobody will
+        see), and each frame shows where Play is by then, one step per ``interval`` milliseconds
+        (:func:`~course_lib.widgets.values.play_position`), so that a sweep lasts as long whatever
+        the frame rate. A Play widget stepping itself would wait for the kernel to acknowledge each
+        step before it sent the next, which caps the animation at the round-trip rate."""
         import ipywidgets as W
 
         self._frame_interval = interval or self.play_interval
@@ -406,32 +412,46 @@ class Explorer:
         return p
 
     def _set_playing(self, playing):
+        if playing == self._playing:
+            return
         self._playing = playing
         if playing:
-            if self._play_timer is None:
-                self._play_timer = self.canvas.new_timer(interval=self._frame_interval)
-                self._play_timer.add_callback(self._tick)
+            p = self.controls["play"]
+            self._play_clock = (time.perf_counter(), float(p.value))
             self._animating = True
-            self._play_timer.start()
+            self.canvas.send_playing(True)
+            self._tick()  # the first frame at once; the page asks for the next ones
         else:
-            if self._play_timer is not None:
-                self._play_timer.stop()
+            self._play_clock = None
+            self.canvas.send_playing(False)
             self._animating = self._drag is not None
             self._finish_frame()
 
     def _tick(self):
-        """One animation step (called by the kernel-side timer while Play runs)."""
-        p = self.controls["play"]
-        if not p.playing:
-            self._set_playing(False)
+        """One Play frame (the page asks for it): the played value where Play is by now."""
+        p = self.controls.get("play")
+        if p is None or not self._playing or self._play_clock is None:
             return
-        k = p.value + p.step
-        if k > p.max:
-            if not p.repeat:
-                p.playing = False
-                return
-            k = p.min
-        p.value = k
+        start, k0 = self._play_clock
+        pos, finished = play_position(
+            k0, time.perf_counter() - start, self._frame_interval, p.min, p.max, p.repeat
+        )
+        self._stepping = True
+        try:
+            self._play_to(min(pos / p.max, 1.0))
+        finally:
+            self._stepping = False
+        if finished:
+            p.playing = False
+
+    def _play_grid(self, step):
+        """The grid of the values Play shows for a slider of ``step`` (see
+        :func:`~course_lib.widgets.values.play_grid`)."""
+        p = self.controls.get("play")
+        lo, hi, _ = self._played_range()
+        if p is None or not hi > lo:
+            return step
+        return play_grid(step, hi - lo, int(p.max))
 
     def _redraw(self):
         """Show the new state: while an animation or a drag runs, draw at once (at most one frame
@@ -503,7 +523,11 @@ class Explorer:
         if self.played is None:  # pragma: no cover - explorers without one override this
             return
         lo, hi, step = self._played_range()
-        self._from_control(**{self.played: slider_decimal(lo + fraction * (hi - lo), step)})
+        value = lo + fraction * (hi - lo)
+        if self._playing:
+            step = self._play_grid(step)
+            value = round(value / step) * step
+        self._from_control(**{self.played: slider_decimal(value, step)})
 
     def _play_fraction(self):
         """Where the played entry lies in its range, 0 to 1 (shown by the Play control)."""

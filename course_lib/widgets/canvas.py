@@ -14,11 +14,19 @@ from the top-left corner) and ``codes`` (one byte per vertex: 1 move, 2 line, 79
 Consecutive records of the same style are merged into one path, so a grid of 40 lines is one
 record.
 
-The page sends the pointer (``down``, ``move``, ``up``, in CSS pixels) and the keyboard (``key``: a
-handle and a direction) as custom messages; :class:`SceneCanvas` turns the pointer messages into
-matplotlib mouse events (so the explorers' handlers see what they saw with ipympl) and answers
-every ``move`` that drew nothing with an ``ack`` (the page sends the next move once the last
-one is answered, so the kernel is never flooded).
+The page sends the pointer (``down``, ``move``, ``up``, in CSS pixels), the keyboard (``key``: a
+handle and a direction) and, while Play runs (the ``playing`` trait), ``next`` (the next Play
+frame, asked for at each display frame) as custom messages; :class:`SceneCanvas` turns the pointer
+messages into matplotlib mouse events (so the explorers' handlers see what they saw with ipympl).
+A scene says which request it answers (``a`` in its head: ``move``, ``key``, ``next`` or null), and
+a request that drew nothing is answered with ``{"type": "ack", "of": kind}``. The page sends the
+latest mouse move once the previous one is answered (the moves in between are dropped, never
+queued in the kernel) and keeps at most two ``next`` unanswered, so the kernel never computes a
+frame nobody will see.
+
+While one handle moves most of the figure stays as it was: each canvas keeps a
+:class:`LayerCache`, the records of every artist, and a scene records again only the artists that
+changed (or whose axes' view did) and replays the others.
 """
 
 from __future__ import annotations
@@ -29,6 +37,9 @@ import pathlib
 import numpy as np
 
 STATIC = pathlib.Path(__file__).resolve().parent / "static"
+
+# the page's messages that it counts as unanswered until a scene or an ``ack`` comes back
+ANSWERED = ("move", "key", "next")
 
 _CAPS = {"butt": "butt", "round": "round", "projecting": "square"}
 _JOINS = {"miter": "miter", "round": "round", "bevel": "bevel"}
@@ -504,6 +515,8 @@ def scene_canvas_class():
         scene = traitlets.Unicode("").tag(sync=True)
         verts = traitlets.Bytes(b"").tag(sync=True)
         codes = traitlets.Bytes(b"").tag(sync=True)
+        # Play runs: the page asks for a frame at each display frame (a "next" message)
+        playing = traitlets.Bool(False).tag(sync=True)
 
         _timer_cls = TimerTornado
 
@@ -511,6 +524,8 @@ def scene_canvas_class():
             anywidget.AnyWidget.__init__(self, **kwargs)
             FigureCanvasAgg.__init__(self, figure)
             self.on_key = None
+            self.on_next = None  # called when the page asks for the next Play frame
+            self._request = None  # the kind of page message being answered
             self.handles = None  # a function returning the handles (see Explorer.describe)
             self.frames_sent = 0
             self.last_frame_bytes = 0
@@ -540,6 +555,7 @@ def scene_canvas_class():
                         for h in handles
                     ],
                     "n": self.frames_sent + 1,
+                    "a": self._request,
                 },
                 separators=(",", ":"),
             )
@@ -575,12 +591,20 @@ def scene_canvas_class():
                 return
             kind = content.get("type")
             self._answered = False
+            self._request = kind if kind in ANSWERED else None
             try:
                 self._handle_page_message(kind, content)
             except (TypeError, ValueError):  # a malformed message: answered, otherwise ignored
                 pass
-            if kind in ("move", "key") and not self._answered:
-                self.send({"type": "ack"})
+            finally:
+                self._request = None
+            if kind in ANSWERED and not self._answered:
+                self.send({"type": "ack", "of": kind})
+
+        def send_playing(self, playing):
+            """Tell the page that Play runs (it then asks for a frame at each display frame) or
+            has stopped."""
+            self.playing = bool(playing)
 
         def _handle_page_message(self, kind, content):
             if kind == "down":
@@ -589,6 +613,8 @@ def scene_canvas_class():
                 self._mouse("motion_notify_event", content, None)
             elif kind == "up":
                 self._mouse("button_release_event", content, 1)
+            elif kind == "next" and self.on_next is not None:
+                self.on_next()
             elif kind == "key" and self.on_key is not None:
                 self.on_key(
                     str(content.get("name", "")),

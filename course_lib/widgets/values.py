@@ -156,3 +156,45 @@ def parse_knots(text):
                 f"Knot {i} must be a number such as 2, 1/3 or 2.5; got {e!r}."
             ) from None
     return bspline.validate_knots(values)
+
+
+def play_position(start, elapsed, interval, lo, hi, repeat=True):
+    """Where Play is after ``elapsed`` seconds: ``(position, finished)``.
+
+    Play started at the step ``start`` of its range ``lo..hi`` (integers) and advances one step
+    per ``interval`` milliseconds, so that a sweep lasts as long whatever the frame rate; the
+    position is fractional (a frame can fall between two steps). With ``repeat`` the step after
+    ``hi`` is ``lo`` again (the position wraps over ``hi - lo + 1`` steps); without it Play stops
+    at ``hi`` (``finished`` is then True).
+    """
+    for name, v in (("start", start), ("elapsed", elapsed), ("interval", interval)):
+        if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
+            raise TypeError(f"{name} must be a finite number; got {v!r}.")
+    if not (isinstance(lo, int) and isinstance(hi, int)) or hi <= lo:
+        raise ValueError(f"lo and hi must be integers with lo < hi; got {lo!r} and {hi!r}.")
+    if elapsed < 0 or interval <= 0:
+        raise ValueError(
+            f"elapsed must be >= 0 and interval > 0; got elapsed={elapsed!r}, "
+            f"interval={interval!r}."
+        )
+    pos = float(start) + 1000.0 * elapsed / interval
+    if pos <= hi:
+        return max(pos, float(lo)), False
+    if not repeat:
+        return float(hi), True
+    return lo + (pos - lo) % (hi - lo + 1), False
+
+
+def play_grid(step, span, steps):
+    """The grid of the values Play shows: the slider's ``step``, halved until a frame at the
+    display rate (twice Play's own rate) moves by at least one grid step; ``span`` is the range
+    Play sweeps in ``steps`` steps."""
+    for name, v in (("step", step), ("span", span)):
+        if not isinstance(v, (int, float)) or not v > 0 or not math.isfinite(v):
+            raise ValueError(f"{name} must be a positive number; got {v!r}.")
+    if not isinstance(steps, int) or steps < 1:
+        raise ValueError(f"steps must be a positive integer; got {steps!r}.")
+    grid = float(step)
+    while grid > span / (2 * steps) + 1e-12 and grid > step / 64:
+        grid /= 2
+    return grid

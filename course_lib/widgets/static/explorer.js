@@ -6,6 +6,7 @@
 const PICK = 12; // CSS pixels around a handle that start a drag (base.PICK_RADIUS)
 const NEAR = 0.75; // a vertex this close to a handle is the handle (moved with it)
 const STALE_MS = 1000; // a move unanswered for this long is given up (the next one is sent)
+const AHEAD = 2; // while Play runs, frames asked for and not received yet, at most
 
 function readScene(model) {
   const text = model.get("scene");
@@ -127,7 +128,11 @@ function render({ model, el }) {
   let selected = -1; // the handle chosen with Tab
   let inflight = 0; // time the last unanswered move was sent (0: none)
   let pending = null; // the latest move not sent yet
-  let queued = false;
+  let queued = false; // an animation frame is requested
+  let dirty = false; // the canvas must be painted at the next animation frame
+  let playing = false; // Play runs: ask the kernel for a frame at each animation frame
+  let asked = 0; // Play frames asked for and not received yet
+  let askedAt = 0;
 
   function handles() {
     return scene ? scene.handles : [];
@@ -162,7 +167,6 @@ function render({ model, el }) {
   }
 
   function paint() {
-    queued = false;
     if (!scene) {
       return;
     }
@@ -195,10 +199,41 @@ function render({ model, el }) {
     canvas.__lastFrame = performance.now();
   }
 
-  function schedule() {
+  // one animation frame: paint once whatever arrived since the last one, and while Play runs
+  // ask for the next frame
+  function frame() {
+    queued = false;
+    if (dirty) {
+      dirty = false;
+      paint();
+    }
+    if (playing) {
+      askNext();
+      kick();
+    }
+  }
+
+  function kick() {
     if (!queued) {
       queued = true;
-      requestAnimationFrame(paint);
+      requestAnimationFrame(frame);
+    }
+  }
+
+  function schedule() {
+    dirty = true;
+    kick();
+  }
+
+  function askNext() {
+    const now = performance.now();
+    if (asked > 0 && now - askedAt > STALE_MS) {
+      asked = 0; // given up: a message was lost or the kernel was restarted
+    }
+    if (asked < AHEAD) {
+      model.send({ type: "next" });
+      asked += 1;
+      askedAt = now;
     }
   }
 
@@ -221,7 +256,11 @@ function render({ model, el }) {
       selected = handles().length - 1;
     }
     schedule();
-    answered();
+    if (scene && scene.a === "next") {
+      asked = Math.max(0, asked - 1);
+    } else {
+      answered();
+    }
   }
 
   function position(event) {
@@ -329,8 +368,23 @@ function render({ model, el }) {
   }
 
   function onMessage(msg) {
-    if (msg && msg.type === "ack") {
-      answered();
+    if (!msg) {
+      return;
+    }
+    if (msg.type === "ack") {
+      if (msg.of === "next") {
+        asked = Math.max(0, asked - 1);
+      } else {
+        answered();
+      }
+    }
+  }
+
+  function onPlaying() {
+    playing = !!model.get("playing");
+    asked = 0;
+    if (playing) {
+      kick();
     }
   }
 
@@ -348,9 +402,13 @@ function render({ model, el }) {
   });
   model.on("change:scene", onScene);
   model.on("msg:custom", onMessage);
+  model.on("change:playing", onPlaying);
   scene = readScene(model);
   paint();
+  onPlaying();
   return () => {
+    playing = false;
+    model.off("change:playing", onPlaying);
     model.off("change:scene", onScene);
     model.off("msg:custom", onMessage);
     window.removeEventListener("mousemove", onMove, true);
