@@ -4,7 +4,6 @@ dragging, reset and error messages, for every explorer."""
 
 from __future__ import annotations
 
-import json
 import re
 
 import matplotlib
@@ -72,33 +71,28 @@ def test_play_moves_the_explorer(kind):
 
 
 @pytest.mark.parametrize("kind", ["casteljau", "deboor", "weights"])
-def test_play_frames_are_asked_for_by_the_page(kind, monkeypatch):
+def test_play_is_timed_by_the_kernel(kind, monkeypatch):
     e = MAKERS[kind]()
-    out = []
-    monkeypatch.setattr(e.canvas, "send", lambda content, buffers=None: out.append(content))
     play = e.controls["play"]
     assert play.interval >= 10**9, "the front end must not step the Play widget itself"
-    frames = e.canvas.frames_sent
     play.playing = True
-    assert e._animating and e._playing and e.canvas.playing
-    frames = e.canvas.frames_sent  # one if the first step shows something new
-    # the page asks for the next frame: Play is where its clock says, one step per interval
+    assert e._animating and e._playing
+    timer = e._play_timer
+    assert timer is not None and timer.single_shot and 1 <= timer.interval <= W.base.PLAY_FRAME_MS
+    # the next frame shows where Play's clock is: one step per interval
     clock, k0 = e._play_clock
     monkeypatch.setattr(W.base.time, "perf_counter", lambda: clock + 10 * e._frame_interval / 1e3)
-    state0 = e.state()
-    e.canvas._on_page_message(e.canvas, {"type": "next"}, [])
+    frames, state0 = e.canvas.frames_sent, e.state()
+    e._play_frame()
     state1 = e.state()
     assert e.canvas.frames_sent == frames + 1
-    assert json.loads(e.canvas.scene)["a"] == "next", "the scene says what it answers"
     assert not all(same_value(state0[n], state1[n]) for n in state0)
     assert e._play_fraction() == pytest.approx((k0 + 10) / play.max, abs=0.02)
-    # the same instant again: nothing new to show, the request is acknowledged
-    e.canvas._on_page_message(e.canvas, {"type": "next"}, [])
-    assert e.canvas.frames_sent == frames + 1 and out[-1] == {"type": "ack", "of": "next"}
+    # the same instant again: nothing new to show, no frame
+    e._play_frame()
+    assert e.canvas.frames_sent == frames + 1
     play.playing = False
-    assert not e._animating and not e._playing and not e.canvas.playing
-    e.canvas._on_page_message(e.canvas, {"type": "next"}, [])
-    assert out[-1] == {"type": "ack", "of": "next"}, "a late request after Stop is answered"
+    assert not e._animating and not e._playing
 
 
 def test_play_position_and_grid():

@@ -259,3 +259,34 @@ def test_a_changed_artist_or_view_is_recorded_again():
     assert layers.misses > misses + 2, "new view limits place every artist of the axes anew"
     with pytest.raises(TypeError, match="cache must be a LayerCache or None; got dict"):
         C.record_scene(e.fig, {})
+
+
+def test_moves_wait_for_the_kernel_to_be_idle_and_only_the_newest_is_drawn(monkeypatch):
+    """In the kernel (an event loop runs) a move is handled after its message; moves that arrive
+    before it is handled replace it, and any other message handles it first."""
+    e = W.casteljau_explorer()
+    e.update(snap=False)
+    e.canvas.draw()
+    scheduled = []
+
+    class Loop:
+        def call_soon(self, f):
+            scheduled.append(f)
+
+    monkeypatch.setattr(C, "_running_loop", lambda: Loop())
+    h = e.control_positions()[1]
+    page(e, type="down", x=h["x"], y=h["y"])
+    frames = e.canvas.frames_sent
+    for k in range(1, 4):
+        page(e, type="move", x=h["x"] + 10 * k, y=h["y"])
+    assert len(scheduled) == 1 and e.canvas.frames_sent == frames, "nothing drawn yet"
+    scheduled.pop()()
+    assert e.canvas.frames_sent == frames + 1, "one frame, of the newest position"
+    moved = e.control_positions()[1]
+    assert moved["x"] == pytest.approx(h["x"] + 30, abs=1.5)
+    page(e, type="move", x=h["x"] + 40, y=h["y"])
+    page(e, type="up", x=h["x"] + 40, y=h["y"])  # the waiting move is handled before the release
+    assert e.control_positions()[1]["x"] == pytest.approx(h["x"] + 40, abs=1.5)
+    assert e._drag is None
+    with pytest.raises(ValueError, match="defer_move takes a move message from the page; got"):
+        C.defer_move(e.canvas, {"type": "up"})

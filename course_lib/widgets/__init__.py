@@ -44,8 +44,8 @@ Layout of the package: :mod:`~course_lib.widgets.base` (the base class :class:`E
 (state values and :func:`parse_knots`), :mod:`~course_lib.widgets.data` (the texts' default data),
 :mod:`~course_lib.widgets.splines` (shared by the de Boor and knot insertion explorers) and one
 module per explorer. Everything public is importable from ``course_lib.widgets``. The tuning
-constants ``MIN_FRAME_S`` (0: no frame held back; the page paces a drag and Play, asking for
-the next frame when it can draw it), ``READOUT_S`` and ``PICK_RADIUS`` are read in
+constants ``MIN_FRAME_S`` (0: no frame held back; the page paces a drag and Play's timer the
+animation), ``READOUT_S`` and ``PICK_RADIUS`` are read in
 :mod:`~course_lib.widgets.base`; setting one on the package sets it there too.
 """
 

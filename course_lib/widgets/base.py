@@ -31,12 +31,15 @@ from .values import (
 
 PICK_RADIUS = 12  # CSS pixels around a handle that start a drag
 # while playing or dragging, at most one frame per MIN_FRAME_S is drawn; 0: every one (the page
-# sends the next mouse move when the kernel has answered the previous one, and asks for Play's
-# frames with at most two unanswered, so nothing needs holding back)
+# sends the next mouse move when the kernel has answered the previous one, and Play's timer sets
+# its own pace, so nothing needs holding back)
 MIN_FRAME_S = 0.0
 # ... and the readout and the controls are refreshed at most every 0.2 s (always at the end)
 READOUT_S = 0.2
-_NEVER_MS = 10**9  # the Play widget's own step interval: never (the page asks for the frames)
+_NEVER_MS = 10**9  # the Play widget's own step interval: never (the kernel times the frames)
+# while Play runs, a frame every PLAY_FRAME_MS milliseconds (50 a second), each showing where Play
+# is by then
+PLAY_FRAME_MS = 20
 CURVE_SAMPLES = 200
 
 
@@ -74,6 +77,7 @@ class Explorer:
         self._drag = None
         self._animating = False  # a drag or Play is running: frames are drawn at once
         self._playing = False
+        self._play_timer = None
         self._play_clock = None  # (perf_counter, Play position) when Play started
         self._stepping = False  # a Play step is being applied
         self._pending_frame = None
@@ -97,7 +101,6 @@ class Explorer:
         self.fig, self.canvas = new_scene_canvas(self.figsize)
         self.canvas.handles = self.control_positions
         self.canvas.on_key = self._on_key
-        self.canvas.on_next = self._tick
         self.artists = {}
         self.controls = {}
         self._grids = {}
@@ -238,9 +241,11 @@ class Explorer:
     def close(self):
         """Close the widgets and forget the explorer."""
         _live.pop(self._uid, None)
-        if self._pending_frame is not None:
-            self._pending_frame.stop()
-        self._pending_frame = None
+        self._playing = False
+        for timer in (self._play_timer, self._pending_frame):
+            if timer is not None:
+                timer.stop()
+        self._play_timer = self._pending_frame = None
 
         def close(w):
             for child in getattr(w, "children", ()):
@@ -385,13 +390,15 @@ class Explorer:
         return c
 
     def _play(self, steps=None, interval=None):
-        """The Play control. Its buttons start and stop the animation, but the frames are asked
-        for by the page: while Play runs, the canvas asks for the next frame at each display frame
-        (with at most two requests unanswered, so the kernel never computes frames nobody will
-        see), and each frame shows where Play is by then, one step per ``interval`` milliseconds
-        (:func:`~course_lib.widgets.values.play_position`), so that a sweep lasts as long whatever
-        the frame rate. A Play widget stepping itself would wait for the kernel to acknowledge each
-        step before it sent the next, which caps the animation at the round-trip rate."""
+        """The Play control. Its buttons start and stop the animation, but the frames are timed
+        here, in the kernel: a Play widget stepping itself waits for the kernel to acknowledge each
+        step before it sends the next, which caps the animation at the round-trip rate, and each
+        of those messages makes the kernel busy and idle again, which the page shows (see
+        :func:`~course_lib.widgets.canvas.defer_move`). The kernel draws a frame every
+        ``PLAY_FRAME_MS`` (the next one is due that long after the previous one began, none is
+        skipped when one takes longer), and each frame shows where Play is by then, one step per
+        ``interval`` milliseconds (:func:`~course_lib.widgets.values.play_position`), so that a
+        sweep lasts as long whatever the frame rate."""
         import ipywidgets as W
 
         self._frame_interval = interval or self.play_interval
@@ -419,16 +426,32 @@ class Explorer:
             p = self.controls["play"]
             self._play_clock = (time.perf_counter(), float(p.value))
             self._animating = True
-            self.canvas.send_playing(True)
-            self._tick()  # the first frame at once; the page asks for the next ones
+            self._play_frame()
         else:
             self._play_clock = None
-            self.canvas.send_playing(False)
+            if self._play_timer is not None:
+                self._play_timer.stop()
             self._animating = self._drag is not None
             self._finish_frame()
 
+    def _play_frame(self):
+        """Draw the Play frame due now and set the timer for the next one."""
+        if not self._playing:
+            return
+        began = time.perf_counter()
+        self._tick()
+        if not self._playing:
+            return
+        spent_ms = 1000 * (time.perf_counter() - began)
+        if self._play_timer is None:
+            self._play_timer = self.canvas.new_timer(interval=PLAY_FRAME_MS)
+            self._play_timer.single_shot = True
+            self._play_timer.add_callback(self._play_frame)
+        self._play_timer.interval = max(1, int(PLAY_FRAME_MS - spent_ms))
+        self._play_timer.start()
+
     def _tick(self):
-        """One Play frame (the page asks for it): the played value where Play is by now."""
+        """One Play frame: the played value where Play is by now."""
         p = self.controls.get("play")
         if p is None or not self._playing or self._play_clock is None:
             return

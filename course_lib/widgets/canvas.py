@@ -14,15 +14,14 @@ from the top-left corner) and ``codes`` (one byte per vertex: 1 move, 2 line, 79
 Consecutive records of the same style are merged into one path, so a grid of 40 lines is one
 record.
 
-The page sends the pointer (``down``, ``move``, ``up``, in CSS pixels), the keyboard (``key``: a
-handle and a direction) and, while Play runs (the ``playing`` trait), ``next`` (the next Play
-frame, asked for at each display frame) as custom messages; :class:`SceneCanvas` turns the pointer
-messages into matplotlib mouse events (so the explorers' handlers see what they saw with ipympl).
-A scene says which request it answers (``a`` in its head: ``move``, ``key``, ``next`` or null), and
-a request that drew nothing is answered with ``{"type": "ack", "of": kind}``. The page sends the
-latest mouse move once the previous one is answered (the moves in between are dropped, never
-queued in the kernel) and keeps at most two ``next`` unanswered, so the kernel never computes a
-frame nobody will see.
+The page sends the pointer (``down``, ``move``, ``up``, in CSS pixels) and the keyboard (``key``: a
+handle and a direction) as custom messages; :class:`SceneCanvas` turns the pointer messages into
+matplotlib mouse events (so the explorers' handlers see what they saw with ipympl). A scene says
+which request it answers (``a`` in its head: ``move``, ``key`` or null), and a request that drew
+nothing is answered with ``{"type": "ack", "of": kind}``. The page sends the latest mouse move
+once the previous one is answered (the moves in between are dropped, never queued in the kernel),
+and in the kernel a move is handled after its message, once the kernel is idle again
+(:func:`defer_move`: a newer move arriving meanwhile replaces it).
 
 While one handle moves most of the figure stays as it was: each canvas keeps a
 :class:`LayerCache`, the records of every artist, and a scene records again only the artists that
@@ -39,7 +38,36 @@ import numpy as np
 STATIC = pathlib.Path(__file__).resolve().parent / "static"
 
 # the page's messages that it counts as unanswered until a scene or an ``ack`` comes back
-ANSWERED = ("move", "key", "next")
+ANSWERED = ("move", "key")
+
+
+def _running_loop():
+    """The event loop running this thread (the kernel's), or None (a plain script or a test)."""
+    import asyncio
+
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
+def defer_move(canvas, content):
+    """Keep ``content``, a mouse move from the page, as the one the canvas handles next; True when
+    no move was waiting (the caller then schedules the handling), False when it replaced one (the
+    older position is dropped: only the newest is drawn).
+
+    The kernel tells the page it is busy while it handles a message and idle after; JupyterLab
+    shows that in the notebook's toolbar, and in a long notebook each change of the indicator
+    makes the browser repaint and layerize the whole page (tens of milliseconds on a small
+    machine). A move handled *after* the message, once the kernel is idle again, keeps the busy
+    spell short enough that the indicator hardly changes during a drag.
+    """
+    if not isinstance(content, dict) or content.get("type") != "move":
+        raise ValueError(f"defer_move takes a move message from the page; got {content!r}.")
+    first = canvas._deferred is None
+    canvas._deferred = content
+    return first
+
 
 _CAPS = {"butt": "butt", "round": "round", "projecting": "square"}
 _JOINS = {"miter": "miter", "round": "round", "bevel": "bevel"}
@@ -515,8 +543,6 @@ def scene_canvas_class():
         scene = traitlets.Unicode("").tag(sync=True)
         verts = traitlets.Bytes(b"").tag(sync=True)
         codes = traitlets.Bytes(b"").tag(sync=True)
-        # Play runs: the page asks for a frame at each display frame (a "next" message)
-        playing = traitlets.Bool(False).tag(sync=True)
 
         _timer_cls = TimerTornado
 
@@ -524,8 +550,8 @@ def scene_canvas_class():
             anywidget.AnyWidget.__init__(self, **kwargs)
             FigureCanvasAgg.__init__(self, figure)
             self.on_key = None
-            self.on_next = None  # called when the page asks for the next Play frame
             self._request = None  # the kind of page message being answered
+            self._deferred = None  # the newest move not handled yet
             self.handles = None  # a function returning the handles (see Explorer.describe)
             self.frames_sent = 0
             self.last_frame_bytes = 0
@@ -590,6 +616,23 @@ def scene_canvas_class():
             if not isinstance(content, dict):
                 return
             kind = content.get("type")
+            if kind == "move":
+                loop = _running_loop()
+                if loop is not None:
+                    # handled once the kernel has answered this message (see defer_move)
+                    if defer_move(self, content):
+                        loop.call_soon(self._deferred_move)
+                    return
+            elif self._deferred is not None:
+                self._deferred_move()  # a move still waiting comes first
+            self._handle(kind, content)
+
+        def _deferred_move(self):
+            content, self._deferred = self._deferred, None
+            if content is not None:
+                self._handle("move", content)
+
+        def _handle(self, kind, content):
             self._answered = False
             self._request = kind if kind in ANSWERED else None
             try:
@@ -601,11 +644,6 @@ def scene_canvas_class():
             if kind in ANSWERED and not self._answered:
                 self.send({"type": "ack", "of": kind})
 
-        def send_playing(self, playing):
-            """Tell the page that Play runs (it then asks for a frame at each display frame) or
-            has stopped."""
-            self.playing = bool(playing)
-
         def _handle_page_message(self, kind, content):
             if kind == "down":
                 self._mouse("button_press_event", content, 1)
@@ -613,8 +651,6 @@ def scene_canvas_class():
                 self._mouse("motion_notify_event", content, None)
             elif kind == "up":
                 self._mouse("button_release_event", content, 1)
-            elif kind == "next" and self.on_next is not None:
-                self.on_next()
             elif kind == "key" and self.on_key is not None:
                 self.on_key(
                     str(content.get("name", "")),

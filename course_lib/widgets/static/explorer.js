@@ -6,7 +6,11 @@
 const PICK = 12; // CSS pixels around a handle that start a drag (base.PICK_RADIUS)
 const NEAR = 0.75; // a vertex this close to a handle is the handle (moved with it)
 const STALE_MS = 1000; // a move unanswered for this long is given up (the next one is sent)
-const AHEAD = 2; // while Play runs, frames asked for and not received yet, at most
+// at most one move a MOVE_MS goes to the kernel: each message makes the kernel busy and idle
+// again, which JupyterLab shows in the notebook's toolbar, and in a long notebook each change of
+// that indicator costs the browser a repaint of the whole page; the dragged handle itself follows
+// the pointer at every display frame
+const MOVE_MS = 40;
 
 function readScene(model) {
   const text = model.get("scene");
@@ -122,7 +126,23 @@ function render({ model, el }) {
     "figure: Tab selects a control point or knot, the arrow keys move it (Shift: further)",
   );
   el.appendChild(canvas);
-  const ctx = canvas.getContext("2d");
+  // The figure is drawn on an OffscreenCanvas that the element shows: its frames go to the
+  // compositor directly, whereas a new frame on the element's own 2D context makes the browser
+  // repaint and layerize the whole page around it (tens of milliseconds a frame in a chapter's
+  // notebook on a small machine).
+  const surface =
+    typeof canvas.transferControlToOffscreen === "function" ? canvas.transferControlToOffscreen() : null;
+  const ctx = (surface || canvas).getContext("2d");
+  if (surface) {
+    // the element's own toDataURL cannot read a transferred canvas: a copy of the surface can
+    canvas.toDataURL = (...args) => {
+      const copy = document.createElement("canvas");
+      copy.width = surface.width;
+      copy.height = surface.height;
+      copy.getContext("2d").drawImage(surface, 0, 0);
+      return copy.toDataURL(...args);
+    };
+  }
   let scene = null;
   let drag = null; // {name, index, horizontal, x, y}: the handle and where the pointer is
   let selected = -1; // the handle chosen with Tab
@@ -130,9 +150,6 @@ function render({ model, el }) {
   let pending = null; // the latest move not sent yet
   let queued = false; // an animation frame is requested
   let dirty = false; // the canvas must be painted at the next animation frame
-  let playing = false; // Play runs: ask the kernel for a frame at each animation frame
-  let asked = 0; // Play frames asked for and not received yet
-  let askedAt = 0;
 
   function handles() {
     return scene ? scene.handles : [];
@@ -172,8 +189,9 @@ function render({ model, el }) {
     }
     const ratio = window.devicePixelRatio || 1;
     if (canvas.__w !== scene.w || canvas.__h !== scene.h || canvas.__ratio !== ratio) {
-      canvas.width = Math.round(scene.w * ratio);
-      canvas.height = Math.round(scene.h * ratio);
+      const target = surface || canvas;
+      target.width = Math.round(scene.w * ratio);
+      target.height = Math.round(scene.h * ratio);
       canvas.style.width = `${scene.w}px`;
       canvas.style.height = `${scene.h}px`;
       canvas.__w = scene.w;
@@ -182,7 +200,7 @@ function render({ model, el }) {
     }
     ctx.__ratio = ratio;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
     ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
     drawScene(ctx, scene, shiftFor());
     const h = selected >= 0 && document.activeElement === canvas ? handles()[selected] : null;
@@ -199,50 +217,44 @@ function render({ model, el }) {
     canvas.__lastFrame = performance.now();
   }
 
-  // one animation frame: paint once whatever arrived since the last one, and while Play runs
-  // ask for the next frame
+  // one animation frame: paint once whatever arrived since the last one (the newest scene)
   function frame() {
     queued = false;
     if (dirty) {
       dirty = false;
       paint();
     }
-    if (playing) {
-      askNext();
-      kick();
-    }
   }
 
-  function kick() {
+  function schedule() {
+    dirty = true;
     if (!queued) {
       queued = true;
       requestAnimationFrame(frame);
     }
   }
 
-  function schedule() {
-    dirty = true;
-    kick();
-  }
-
-  function askNext() {
-    const now = performance.now();
-    if (asked > 0 && now - askedAt > STALE_MS) {
-      asked = 0; // given up: a message was lost or the kernel was restarted
-    }
-    if (asked < AHEAD) {
-      model.send({ type: "next" });
-      asked += 1;
-      askedAt = now;
-    }
-  }
+  let lastSent = 0; // when the last move went to the kernel
+  let later = 0; // a timer for the move that had to wait for MOVE_MS
 
   function sendMove() {
-    if (pending && (!inflight || performance.now() - inflight > STALE_MS)) {
-      model.send(pending);
-      pending = null;
-      inflight = performance.now();
+    const now = performance.now();
+    if (!pending || (inflight && now - inflight <= STALE_MS)) {
+      return;
     }
+    if (now - lastSent < MOVE_MS) {
+      if (!later) {
+        later = setTimeout(() => {
+          later = 0;
+          sendMove();
+        }, MOVE_MS - (now - lastSent));
+      }
+      return;
+    }
+    model.send(pending);
+    pending = null;
+    inflight = now;
+    lastSent = now;
   }
 
   function answered() {
@@ -256,11 +268,7 @@ function render({ model, el }) {
       selected = handles().length - 1;
     }
     schedule();
-    if (scene && scene.a === "next") {
-      asked = Math.max(0, asked - 1);
-    } else {
-      answered();
-    }
+    answered();
   }
 
   function position(event) {
@@ -372,19 +380,7 @@ function render({ model, el }) {
       return;
     }
     if (msg.type === "ack") {
-      if (msg.of === "next") {
-        asked = Math.max(0, asked - 1);
-      } else {
-        answered();
-      }
-    }
-  }
-
-  function onPlaying() {
-    playing = !!model.get("playing");
-    asked = 0;
-    if (playing) {
-      kick();
+      answered();
     }
   }
 
@@ -402,13 +398,9 @@ function render({ model, el }) {
   });
   model.on("change:scene", onScene);
   model.on("msg:custom", onMessage);
-  model.on("change:playing", onPlaying);
   scene = readScene(model);
   paint();
-  onPlaying();
   return () => {
-    playing = false;
-    model.off("change:playing", onPlaying);
     model.off("change:scene", onScene);
     model.off("msg:custom", onMessage);
     window.removeEventListener("mousemove", onMove, true);
