@@ -71,23 +71,52 @@ def test_play_moves_the_explorer(kind):
 
 
 @pytest.mark.parametrize("kind", ["casteljau", "deboor", "weights"])
-def test_play_is_timed_by_the_kernel(kind):
+def test_play_is_timed_by_the_kernel(kind, monkeypatch):
     e = MAKERS[kind]()
     play = e.controls["play"]
     assert play.interval >= 10**9, "the front end must not step the Play widget itself"
     play.playing = True
-    assert e._play_timer is not None and e._animating and e._playing
-    assert e._play_timer.interval == e._frame_interval <= 50
-    state0 = e.state()
-    k = play.value
-    e._tick()
+    assert e._animating and e._playing
+    timer = e._play_timer
+    assert timer is not None and timer.single_shot and 1 <= timer.interval <= W.base.PLAY_FRAME_MS
+    # the next frame shows where Play's clock is: one step per interval
+    clock, k0 = e._play_clock
+    monkeypatch.setattr(W.base.time, "perf_counter", lambda: clock + 10 * e._frame_interval / 1e3)
+    frames, state0 = e.canvas.frames_sent, e.state()
+    e._play_frame()
     state1 = e.state()
-    assert play.value == k + 1 and not all(same_value(state0[n], state1[n]) for n in state0)
-    play.value = play.max
-    e._tick()
-    assert play.value == play.min, "Play repeats: after the last step comes the first"
+    assert e.canvas.frames_sent == frames + 1
+    assert not all(same_value(state0[n], state1[n]) for n in state0)
+    assert e._play_fraction() == pytest.approx((k0 + 10) / play.max, abs=0.02)
+    # the same instant again: nothing new to show, no frame
+    e._play_frame()
+    assert e.canvas.frames_sent == frames + 1
     play.playing = False
     assert not e._animating and not e._playing
+
+
+def test_play_position_and_grid():
+    from course_lib.widgets.values import play_grid, play_position
+
+    assert play_position(0, 0.0, 33, 0, 100) == (0.0, False)
+    assert play_position(10, 0.33, 33, 0, 100) == (pytest.approx(20.0), False)
+    # after the last step comes the first, then on
+    assert play_position(100, 0.033, 33, 0, 100)[0] == pytest.approx(0.0, abs=1e-9)
+    assert play_position(100, 0.066, 33, 0, 100)[0] == pytest.approx(1.0)
+    assert play_position(95, 1.0, 33, 0, 100, repeat=False) == (100.0, True)
+    assert play_grid(0.01, 2.0, 100) == 0.01, "a frame at twice Play's rate moves 0.01"
+    assert play_grid(0.01, 1.0, 100) == 0.005
+    assert play_grid(0.005, 1.0, 200) == 0.0025
+    with pytest.raises(TypeError, match="elapsed must be a finite number; got 'x'"):
+        play_position(0, "x", 33, 0, 100)
+    with pytest.raises(ValueError, match="lo < hi; got 5 and 5"):
+        play_position(0, 0.1, 33, 5, 5)
+    with pytest.raises(ValueError, match="interval > 0; got elapsed=0.1, interval=0"):
+        play_position(0, 0.1, 0, 0, 100)
+    with pytest.raises(ValueError, match="step must be a positive number; got 0"):
+        play_grid(0, 1.0, 100)
+    with pytest.raises(ValueError, match="steps must be a positive integer; got 0"):
+        play_grid(0.01, 1.0, 0)
 
 
 def test_frames_are_pushed_at_most_every_min_frame_while_animating(monkeypatch):

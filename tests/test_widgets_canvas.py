@@ -121,7 +121,7 @@ def test_a_move_that_draws_nothing_is_acknowledged(monkeypatch):
     page(e, type="down", x=h["x"], y=h["y"])
     frames = e.canvas.frames_sent
     page(e, type="move", x=h["x"] + 0.5, y=h["y"])  # on the same grid point
-    assert e.canvas.frames_sent == frames and out == [{"type": "ack"}]
+    assert e.canvas.frames_sent == frames and out == [{"type": "ack", "of": "move"}]
     page(e, type="up", x=h["x"] + 0.5, y=h["y"])
 
 
@@ -158,7 +158,7 @@ def test_a_key_for_an_unknown_handle_changes_nothing(monkeypatch):
     page(e, type="key", name="points", index=99, dx=1, dy=0)
     page(e, type="key", name="nope", index=0, dx=1, dy=0)
     page(e, type="nonsense")
-    assert np.all(e.points == P) and out == [{"type": "ack"}, {"type": "ack"}]
+    assert np.all(e.points == P) and out == [{"type": "ack", "of": "key"}] * 2
 
 
 def test_the_front_end_ships_with_the_package():
@@ -182,4 +182,111 @@ def test_a_malformed_page_message_is_ignored(monkeypatch):
     P = e.points.copy()
     page(e, type="key", name="points", index="one", dx=1, dy=0)
     page(e, type="down", x="left", y=3)
-    assert np.all(e.points == P) and out == [{"type": "ack"}]
+    assert np.all(e.points == P) and out == [{"type": "ack", "of": "key"}]
+
+
+def drawn_pieces(items, verts, codes):
+    """What a scene draws, independent of how records were merged: each subpath with its style,
+    each marker with its positions, each text."""
+    out = []
+    for item in items:
+        style = json.dumps({k: v for k, v in item.items() if k not in ("o", "n", "mo", "mn")})
+        if item["t"] == "p":
+            sub = []
+            for k in range(item["o"], item["o"] + item["n"]):
+                if codes[k] == 1 and sub:
+                    out.append((style, tuple(sub)))
+                    sub = []
+                sub.append((int(codes[k]), *np.round(verts[k].astype(float), 3)))
+            out.append((style, tuple(sub)))
+        elif item["t"] == "m":
+            marker = np.round(verts[item["mo"] : item["mo"] + item["mn"]].astype(float), 3)
+            where = np.round(verts[item["o"] : item["o"] + item["n"]].astype(float), 3)
+            out.append((style, marker.tobytes(), where.tobytes()))
+        else:
+            out.append(style)
+    return out
+
+
+@pytest.mark.parametrize("kind", list(MAKERS))
+def test_a_scene_from_kept_layers_draws_what_a_fresh_one_draws(kind):
+    """While a handle is dragged and Play runs, the unchanged artists are replayed from the layer
+    cache; what the scene draws is the same as when the whole figure is recorded."""
+    from matplotlib.backend_bases import MouseEvent
+
+    e = MAKERS[kind]()
+    if "snap" in e.state():
+        e.update(snap=False)
+    _name, ax, pts, horizontal = e._handles()[0]
+    pts = np.asarray(pts, dtype=float)
+    index = len(pts) // 2 if kind == "basis" else (1 if len(pts) > 2 else 0)
+    x, y = ax.transData.transform(pts[index])
+
+    def mouse(name, px, py):
+        e.canvas.callbacks.process(name, MouseEvent(name, e.canvas, px, py, button=1))
+
+    def same():
+        kept = drawn_pieces(*C.record_scene(e.fig, e.canvas.layers))
+        fresh = drawn_pieces(*C.record_scene(e.fig))
+        return kept == fresh
+
+    assert same()
+    mouse("button_press_event", x, y)
+    for k in range(6):
+        mouse("motion_notify_event", x + 5 * k, y - (0 if horizontal else 4 * k))
+        assert same(), f"dragged frame {k}"
+    mouse("button_release_event", x, y)
+    assert same()
+    if "play" in e.controls:
+        for f in (0.1, 0.5, 0.9):
+            e._play_to(f)
+            assert same(), f"played to {f}"
+    assert e.canvas.layers.hits > e.canvas.layers.misses > 0
+
+
+def test_a_changed_artist_or_view_is_recorded_again():
+    e = W.casteljau_explorer()
+    layers = e.canvas.layers
+    C.record_scene(e.fig, layers)
+    misses = layers.misses
+    C.record_scene(e.fig, layers)
+    assert layers.misses == misses, "nothing changed: every layer replayed"
+    e.artists["polygon"].set_color("red")
+    C.record_scene(e.fig, layers)
+    assert layers.misses == misses + 1
+    e.ax.set_xlim(-10, 10)
+    C.record_scene(e.fig, layers)
+    assert layers.misses > misses + 2, "new view limits place every artist of the axes anew"
+    with pytest.raises(TypeError, match="cache must be a LayerCache or None; got dict"):
+        C.record_scene(e.fig, {})
+
+
+def test_moves_wait_for_the_kernel_to_be_idle_and_only_the_newest_is_drawn(monkeypatch):
+    """In the kernel (an event loop runs) a move is handled after its message; moves that arrive
+    before it is handled replace it, and any other message handles it first."""
+    e = W.casteljau_explorer()
+    e.update(snap=False)
+    e.canvas.draw()
+    scheduled = []
+
+    class Loop:
+        def call_soon(self, f):
+            scheduled.append(f)
+
+    monkeypatch.setattr(C, "_running_loop", lambda: Loop())
+    h = e.control_positions()[1]
+    page(e, type="down", x=h["x"], y=h["y"])
+    frames = e.canvas.frames_sent
+    for k in range(1, 4):
+        page(e, type="move", x=h["x"] + 10 * k, y=h["y"])
+    assert len(scheduled) == 1 and e.canvas.frames_sent == frames, "nothing drawn yet"
+    scheduled.pop()()
+    assert e.canvas.frames_sent == frames + 1, "one frame, of the newest position"
+    moved = e.control_positions()[1]
+    assert moved["x"] == pytest.approx(h["x"] + 30, abs=1.5)
+    page(e, type="move", x=h["x"] + 40, y=h["y"])
+    page(e, type="up", x=h["x"] + 40, y=h["y"])  # the waiting move is handled before the release
+    assert e.control_positions()[1]["x"] == pytest.approx(h["x"] + 40, abs=1.5)
+    assert e._drag is None
+    with pytest.raises(ValueError, match="defer_move takes a move message from the page; got"):
+        C.defer_move(e.canvas, {"type": "up"})

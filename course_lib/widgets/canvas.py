@@ -16,9 +16,16 @@ record.
 
 The page sends the pointer (``down``, ``move``, ``up``, in CSS pixels) and the keyboard (``key``: a
 handle and a direction) as custom messages; :class:`SceneCanvas` turns the pointer messages into
-matplotlib mouse events (so the explorers' handlers see what they saw with ipympl) and answers
-every ``move`` that drew nothing with an ``ack`` (the page sends the next move once the last
-one is answered, so the kernel is never flooded).
+matplotlib mouse events (so the explorers' handlers see what they saw with ipympl). A scene says
+which request it answers (``a`` in its head: ``move``, ``key`` or null), and a request that drew
+nothing is answered with ``{"type": "ack", "of": kind}``. The page sends the latest mouse move
+once the previous one is answered (the moves in between are dropped, never queued in the kernel),
+and in the kernel a move is handled after its message, once the kernel is idle again
+(:func:`defer_move`: a newer move arriving meanwhile replaces it).
+
+While one handle moves most of the figure stays as it was: each canvas keeps a
+:class:`LayerCache`, the records of every artist, and a scene records again only the artists that
+changed (or whose axes' view did) and replays the others.
 """
 
 from __future__ import annotations
@@ -29,6 +36,38 @@ import pathlib
 import numpy as np
 
 STATIC = pathlib.Path(__file__).resolve().parent / "static"
+
+# the page's messages that it counts as unanswered until a scene or an ``ack`` comes back
+ANSWERED = ("move", "key")
+
+
+def _running_loop():
+    """The event loop running this thread (the kernel's), or None (a plain script or a test)."""
+    import asyncio
+
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
+def defer_move(canvas, content):
+    """Keep ``content``, a mouse move from the page, as the one the canvas handles next; True when
+    no move was waiting (the caller then schedules the handling), False when it replaced one (the
+    older position is dropped: only the newest is drawn).
+
+    The kernel tells the page it is busy while it handles a message and idle after; JupyterLab
+    shows that in the notebook's toolbar, and in a long notebook each change of the indicator
+    makes the browser repaint and layerize the whole page (tens of milliseconds on a small
+    machine). A move handled *after* the message, once the kernel is idle again, keeps the busy
+    spell short enough that the indicator hardly changes during a drag.
+    """
+    if not isinstance(content, dict) or content.get("type") != "move":
+        raise ValueError(f"defer_move takes a move message from the page; got {content!r}.")
+    first = canvas._deferred is None
+    canvas._deferred = content
+    return first
+
 
 _CAPS = {"butt": "butt", "round": "round", "projecting": "square"}
 _JOINS = {"miter": "miter", "round": "round", "bevel": "bevel"}
@@ -63,6 +102,7 @@ def _renderer_class():
             self._count = 0
             self._last_key = None
             self._clips = {}
+            self.layer_cache = None  # the LayerCache of the scene being recorded, if any
 
         # -- what matplotlib asks of a renderer ------------------------------------------------
         def flipy(self):
@@ -315,6 +355,29 @@ def _renderer_class():
             )
             self._last_key = None
 
+        # -- layers: one artist's records, kept while the artist does not change ---------------
+        def begin_layer(self):
+            """Start recording one artist (its records are not merged with the previous ones)."""
+            self._last_key = None
+            return len(self.items), len(self._verts), self._count
+
+        def end_layer(self, mark):
+            """The records since ``mark`` (from :meth:`begin_layer`), offsets relative to the
+            layer's first vertex: ``(items, vertex arrays, code arrays, vertex count)``."""
+            i0, a0, c0 = mark
+            self._last_key = None
+            items = [_rebase(item, -c0) for item in self.items[i0:]]
+            return items, self._verts[a0:], self._codes[a0:], self._count - c0
+
+        def replay_layer(self, layer):
+            """Record a layer kept from an earlier scene again."""
+            items, verts, codes, count = layer
+            self._last_key = None
+            self.items.extend(_rebase(item, self._count) for item in items)
+            self._verts.extend(verts)
+            self._codes.extend(codes)
+            self._count += count
+
         def arrays(self):
             if not self._verts:
                 return np.zeros((0, 2), np.float32), np.zeros(0, np.uint8)
@@ -323,20 +386,129 @@ def _renderer_class():
     return SceneRenderer
 
 
+def _rebase(item, shift):
+    """A copy of a record with its vertex offsets moved by ``shift``."""
+    out = dict(item)
+    if "o" in out:
+        out["o"] += shift
+    if "mo" in out:
+        out["mo"] += shift
+    return out
+
+
 _RENDERER = None
 
 
-def record_scene(figure):
-    """The figure's drawing calls: ``(items, verts, codes)`` (see the module's docstring)."""
+class LayerCache:
+    """The records of each artist of a figure, kept from one scene to the next while the artist
+    does not change, so that a frame in which one handle moves records only what moved.
+
+    An artist's layer is recorded again when the artist has been changed since (any property
+    change of a matplotlib artist marks it *stale*; the cache hooks the artist's stale callback)
+    or when what places it on the canvas has changed: the figure's size and resolution, and for
+    an artist of axes their box, view limits and scales. ``hits`` and ``misses`` count the layers
+    replayed and recorded.
+    """
+
+    def __init__(self):
+        self.layers = {}  # id(artist) -> (placement key, layer)
+        self.dirty = set()  # ids of the artists changed since their layer was recorded
+        self.hooked = {}  # id(artist) -> artist (kept alive: the ids stay unique)
+        self.hits = 0
+        self.misses = 0
+
+    def clear(self):
+        """Forget every layer (the next scene records the whole figure)."""
+        self.layers.clear()
+
+    def hook(self, artist):
+        """Route the drawing of ``artist`` through the cache (once per artist)."""
+        key = id(artist)
+        if key in self.hooked:
+            return
+        self.hooked[key] = artist
+        cache = self
+        draw = type(artist).draw
+
+        def cached_draw(renderer, *args, **kwargs):
+            if getattr(renderer, "layer_cache", None) is not cache or args or kwargs:
+                return draw(artist, renderer, *args, **kwargs)
+            cache.draw(artist, draw, renderer)
+
+        artist.draw = cached_draw
+        previous = artist.stale_callback
+
+        def stale_callback(a, value, _previous=previous):
+            cache.dirty.add(key)
+            if _previous is not None:
+                _previous(a, value)
+
+        artist.stale_callback = stale_callback
+        self.dirty.add(key)
+
+    @staticmethod
+    def placement(artist):
+        """What places ``artist`` on the canvas besides its own properties."""
+        fig = artist.get_figure(root=True) if hasattr(artist, "get_figure") else artist.figure
+        parts = [] if fig is None else [tuple(fig.bbox.bounds), fig.dpi]
+        ax = artist.axes
+        if ax is not None:
+            parts += [
+                tuple(ax.bbox.bounds),
+                tuple(ax.viewLim.bounds),
+                ax.get_xscale(),
+                ax.get_yscale(),
+            ]
+        parts.append(bool(artist.get_visible()))
+        return tuple(parts)
+
+    def draw(self, artist, draw, renderer):
+        key = id(artist)
+        place = self.placement(artist)
+        kept = self.layers.get(key)
+        if kept is not None and key not in self.dirty and kept[0] == place:
+            self.hits += 1
+            renderer.replay_layer(kept[1])
+            return
+        self.misses += 1
+        mark = renderer.begin_layer()
+        draw(artist, renderer)
+        # after the draw: what an artist sets while drawing (a scatter its marker sizes for the
+        # resolution) is part of what was recorded
+        self.dirty.discard(key)
+        self.layers[key] = (place, renderer.end_layer(mark))
+
+
+def _hook_figure(figure, cache):
+    """Hook every artist drawn directly by the figure or by one of its axes."""
+    for child in figure.get_children():
+        if child in figure.axes:
+            for a in child.get_children():
+                cache.hook(a)
+        else:
+            cache.hook(child)
+
+
+def record_scene(figure, cache=None):
+    """The figure's drawing calls: ``(items, verts, codes)`` (see the module's docstring).
+
+    ``cache``: a :class:`LayerCache` kept with the figure; the artists that have not changed since
+    the previous scene are then replayed from it rather than drawn again.
+    """
     from matplotlib.figure import Figure
 
     if not isinstance(figure, Figure):
         raise TypeError(f"record_scene needs a matplotlib Figure; got {type(figure).__name__}.")
+    if cache is not None and not isinstance(cache, LayerCache):
+        raise TypeError(f"cache must be a LayerCache or None; got {type(cache).__name__}.")
     global _RENDERER
     if _RENDERER is None:
         _RENDERER = _renderer_class()
     width, height = figure.bbox.width, figure.bbox.height
     renderer = _RENDERER(width, height, figure.dpi)
+    renderer.layer_cache = cache
+    if cache is not None:
+        _hook_figure(figure, cache)
     figure.draw(renderer)
     verts, codes = renderer.arrays()
     return renderer.items, verts, codes
@@ -378,16 +550,19 @@ def scene_canvas_class():
             anywidget.AnyWidget.__init__(self, **kwargs)
             FigureCanvasAgg.__init__(self, figure)
             self.on_key = None
+            self._request = None  # the kind of page message being answered
+            self._deferred = None  # the newest move not handled yet
             self.handles = None  # a function returning the handles (see Explorer.describe)
             self.frames_sent = 0
             self.last_frame_bytes = 0
             self._force_full = False
             self._answered = False
+            self.layers = LayerCache()  # the artists' records, kept while they do not change
             self.on_msg(self._on_page_message)
 
         # -- frames ----------------------------------------------------------------------------
         def draw(self, *args, **kwargs):
-            items, verts, codes = record_scene(self.figure)
+            items, verts, codes = record_scene(self.figure, self.layers)
             width, height = self.figure.bbox.width, self.figure.bbox.height
             handles = self.handles() if self.handles is not None else []
             head = json.dumps(
@@ -406,6 +581,7 @@ def scene_canvas_class():
                         for h in handles
                     ],
                     "n": self.frames_sent + 1,
+                    "a": self._request,
                 },
                 separators=(",", ":"),
             )
@@ -440,13 +616,33 @@ def scene_canvas_class():
             if not isinstance(content, dict):
                 return
             kind = content.get("type")
+            if kind == "move":
+                loop = _running_loop()
+                if loop is not None:
+                    # handled once the kernel has answered this message (see defer_move)
+                    if defer_move(self, content):
+                        loop.call_soon(self._deferred_move)
+                    return
+            elif self._deferred is not None:
+                self._deferred_move()  # a move still waiting comes first
+            self._handle(kind, content)
+
+        def _deferred_move(self):
+            content, self._deferred = self._deferred, None
+            if content is not None:
+                self._handle("move", content)
+
+        def _handle(self, kind, content):
             self._answered = False
+            self._request = kind if kind in ANSWERED else None
             try:
                 self._handle_page_message(kind, content)
             except (TypeError, ValueError):  # a malformed message: answered, otherwise ignored
                 pass
-            if kind in ("move", "key") and not self._answered:
-                self.send({"type": "ack"})
+            finally:
+                self._request = None
+            if kind in ANSWERED and not self._answered:
+                self.send({"type": "ack", "of": kind})
 
         def _handle_page_message(self, kind, content):
             if kind == "down":
