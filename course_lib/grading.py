@@ -939,6 +939,7 @@ class _Trip:
         self.rules = {}  # exercise -> allowed names, as given by the grader (authoritative)
         self.modules_seen = 0
         self.functions = {}  # qualified name -> code object, every course function
+        self.known_names = set()  # allowed names already found among the course's functions
         self.hook = False
         self.restore = None
         self.wrappers = set()  # code of decorators' wrappers (shared by many functions)
@@ -1190,12 +1191,17 @@ def _check_rules(exercise, allowed):
             f"allowed must be a list of course function names such as 'bezier.de_casteljau'; "
             f"got {allowed!r}."
         )
-    names = _course_functions_after_install()
-    for a in allowed:
-        if not any(_is_allowed(n, (a,)) for n in names):
-            raise ValueError(
-                f"allowed names must be course functions (module.function); {a!r} is not one."
-            )
+    unknown = [a for a in allowed if a not in _trip.known_names]
+    if unknown:
+        # one scan of the course's modules for the names not seen before (the grader re-sends the
+        # same rules before every test: they are checked once)
+        names = _course_functions_after_install()
+        for a in unknown:
+            if not any(_is_allowed(n, (a,)) for n in names):
+                raise ValueError(
+                    f"allowed names must be course functions (module.function); {a!r} is not one."
+                )
+            _trip.known_names.add(a)
     return _tuple(allowed)
 
 

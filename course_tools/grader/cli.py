@@ -31,7 +31,7 @@ from .common import ROOT, STATUS_ERROR, Settings
 from .discover import discover, prepare_course
 from .execute import base_row, grade_one, worker_init
 from .export import format_points, write_grades_csv
-from .sandbox import check_sandbox, prepare_matplotlib_cache
+from .sandbox import check_sandbox, prepare_bytecode, prepare_matplotlib_cache
 
 # =================================================================================================
 # the batch
@@ -74,6 +74,7 @@ def grade_batch(
     t0 = time.perf_counter()
     try:
         logging.getLogger("traitlets").setLevel(logging.ERROR)
+        prepare_bytecode()
         check_sandbox(workspace, settings)
         course = prepare_course(sources, workspace, overlay=overlay)
         subs = discover(pathlib.Path(submissions), course)

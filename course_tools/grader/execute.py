@@ -362,8 +362,8 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
         },
         "metadata": {"path": str(box.work)},
     }
-    for pp in (OverwriteCells(), CheckCellMetadata()):
-        nb, resources = pp.preprocess(nb, resources)
+    nb, resources = OverwriteCells().preprocess(nb, resources)
+    nb, resources = _check_cell_metadata(nb, resources, CheckCellMetadata)
 
     Execute, _ = _classes()
     ex = Execute(
@@ -499,6 +499,26 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
     if settings.feedback:
         row["feedback"] = str(write_feedback(nb, info, sub, resources, score, out))
     shutil.rmtree(job, ignore_errors=True)
+
+
+def _check_cell_metadata(nb, resources, checker):
+    """nbgrader's ``CheckCellMetadata`` of the rebuilt notebook, once per layout of its metadata.
+
+    The check reads only each cell's type and nbgrader metadata, all of which come from the
+    course's source whatever the student handed in, so a worker checks each distinct sequence of
+    them once; a notebook whose sequence differs from those already checked (an added cell, say)
+    is checked in full.
+    """
+    key = json.dumps(
+        [(c.get("cell_type"), c.get("metadata", {}).get("nbgrader")) for c in nb.cells],
+        sort_keys=True,
+        default=repr,
+    )
+    checked = _WORKER.setdefault("metadata_checked", set())
+    if key not in checked:
+        nb, resources = checker().preprocess(nb, resources)
+        checked.add(key)
+    return nb, resources
 
 
 def _refused_exercises(report, info: NotebookInfo, flags: list) -> set:

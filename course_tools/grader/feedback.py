@@ -84,6 +84,9 @@ def write_feedback(
         base = pathlib.Path(nbgrader.__file__).parent / "server_extensions" / "formgrader"
         c = Config()
         c.HTMLExporter.template_name = "feedback"
+        # the notebook is validated once, after the last of the exporter's preprocessors (not
+        # after each of them)
+        c.HTMLExporter.optimistic_validation = True
         c.HTMLExporter.extra_template_basedirs = [str(base / "templates")]
         c.HTMLExporter.extra_template_paths = [
             str(base / "static" / "node_modules" / "bootstrap" / "dist" / "css")

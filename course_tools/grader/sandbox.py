@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import pathlib
 import shutil
@@ -181,6 +182,24 @@ def check_sandbox(workspace: pathlib.Path, settings: Settings) -> None:
             f"grade: the bubblewrap sandbox does not start Python here:\n{result.stderr.strip()}"
         )
     shutil.rmtree(box.job, ignore_errors=True)
+
+
+def prepare_bytecode() -> bool:
+    """Compile the bytecode of the ``course_lib`` package the sandbox binds (once per batch).
+
+    Kernels run with ``PYTHONDONTWRITEBYTECODE`` on a read-only view of the package: without its
+    ``__pycache__`` every kernel would compile every course module again. Files already up to date
+    are left alone. Returns False when the package cannot be written to (kernels then compile).
+    """
+    import compileall
+    import io
+
+    package = Sandbox.course_parent() / "course_lib"
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+        try:
+            return bool(compileall.compile_dir(str(package), quiet=2))
+        except OSError:
+            return False
 
 
 def prepare_matplotlib_cache(workspace: pathlib.Path) -> pathlib.Path | None:
