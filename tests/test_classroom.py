@@ -255,6 +255,56 @@ def test_record_submission_refuses_bad_input(course_dir):
         gradebook.table("gradebook.db")
 
 
+def test_the_grader_grades_into_a_course_folder(tmp_path, monkeypatch):
+    """``course-grade SUBMISSIONS --course DIR``: the course's source, an output folder in the
+    course folder and the graded notebooks recorded in its gradebook (the sandbox is left out:
+    the batch is replaced by one that returns what the grader writes)."""
+    from course_tools.grader import cli
+
+    folder = tmp_path / "course"
+    course.init_course(folder, source=S.FIXTURE_SOURCE, assignments=[A], exchange="/nonexistent")
+    _nbgrader(folder, "generate_assignment", A)
+    chapter = S.load_chapter(A, S.FIXTURE_SOURCE, folder / "release")
+    ex1 = next(e for e in chapter.exercises if e.key.endswith("ex1"))
+    failing = next(iter(ex1.visible))
+    submitted = folder / "submitted"
+    for student in ("ada", "bob"):
+        (submitted / student / A).mkdir(parents=True)
+    calls = []
+
+    def batch(submissions, out, *, sources, **kw):
+        calls.append((pathlib.Path(submissions), pathlib.Path(out), sources))
+        rows = []
+        for student, fails in (("ada", ()), ("bob", (failing,))):
+            path = pathlib.Path(out) / "autograded" / student / A / f"{A}.ipynb"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            nbformat.write(_graded(folder, fails), path)
+            rows.append(
+                {"student": student, "assignment": A, "notebook": A, "status": "graded"}
+                | {"autograded": str(path), "feedback": ""}
+            )
+        rows.append({"student": "cy", "assignment": A, "notebook": A, "status": "unreadable"})
+        pathlib.Path(out, "grades.json").write_text(json.dumps(rows), encoding="utf-8")
+        return rows
+
+    monkeypatch.setattr(cli, "grade_batch", batch)
+    assert cli.main([str(submitted), "--course", str(folder), "--quiet"]) == 0
+    out = folder.resolve() / "grading" / "submitted"
+    assert calls == [(submitted, out, [folder.resolve() / "source"])]
+    rows = {r["student"]: r for r in gradebook.table(course.gradebook_url(folder))}
+    assert rows["ada"]["auto"] == chapter.total
+    assert rows["bob"]["auto"] == chapter.total - ex1.visible[failing]
+    assert (folder / "autograded" / "ada" / A / f"{A}.ipynb").is_file()
+    # --source and --out win over the course's; a folder that is not a course is refused
+    assert cli.main([str(submitted), "--course", str(folder), "--out", str(tmp_path / "o")]) == 0
+    assert calls[-1][1] == tmp_path / "o" and calls[-1][2] == [folder.resolve() / "source"]
+    with pytest.raises(SystemExit):
+        cli.main([str(submitted), "--course", str(tmp_path / "no-course")])
+    assert course.source_dir(folder) == folder.resolve() / "source"
+    with pytest.raises(TypeError, match="must be a path"):
+        course.source_dir(3)
+
+
 # LMS downloads
 
 

@@ -48,7 +48,7 @@ def cmd_init(a):
 def cmd_grade(a):
     folder = pathlib.Path(a.course_dir).expanduser().resolve()
     cfg = course.load_course_config(folder)
-    source = folder / cfg.CourseDirectory.get("source_directory", "source")
+    source = course.source_dir(folder, cfg)
     part = shard.parse_shard(a.shard) if a.shard else None
     tag = f"{a.assignment}" + (f"-shard-{part[0]}-of-{part[1]}" if part else "")
     out = pathlib.Path(a.out).resolve() if a.out else folder / "grading" / tag

@@ -141,3 +141,22 @@ def load_course_config(course_dir):
             f"A course folder must hold nbgrader_config.py (run init first); {folder} does not."
         )
     return PyFileConfigLoader("nbgrader_config.py", str(folder)).load_config()
+
+
+def source_dir(course_dir, config=None) -> pathlib.Path:
+    """The folder of the course's assignment sources (``CourseDirectory.source_directory`` of its
+    ``nbgrader_config.py``, relative to the course folder; ``source/`` by default).
+
+    Raises
+    ------
+    TypeError
+        If ``course_dir`` is not a path.
+    ValueError
+        If the folder holds no ``nbgrader_config.py``.
+    """
+    if not isinstance(course_dir, (str, pathlib.Path)):
+        raise TypeError(f"A course folder must be a path, got {type(course_dir).__name__}.")
+    folder = pathlib.Path(course_dir).expanduser().resolve()
+    config = config if config is not None else load_course_config(folder)
+    source = pathlib.Path(config.CourseDirectory.get("source_directory", "source"))
+    return source if source.is_absolute() else folder / source

@@ -22,7 +22,7 @@ import sys
 
 import nbformat
 
-from .course import gradebook_url, load_course_config
+from .course import gradebook_url, load_course_config, source_dir
 from .rubric import assignment_rubrics, with_rubrics
 
 SUFFIXES = ("-answer", "-visible", "-hidden")
@@ -113,8 +113,7 @@ def record_results(course_dir, grading_dir, *, db_url: str | None = None) -> dic
         raise ValueError(f"grades.json must hold a list of rows; {rows_path} does not.")
     config = load_course_config(course_dir)
     db_url = db_url or config.CourseDirectory.get("db_url") or gradebook_url(course_dir)
-    source = pathlib.Path(config.CourseDirectory.get("source_directory", "source"))
-    source = source if source.is_absolute() else course_dir / source
+    source = source_dir(course_dir, config)
     recorded, skipped, rubric_cache = [], [], {}
     for row in rows:
         student, assignment, notebook = row["student"], row["assignment"], row["notebook"]

@@ -9,6 +9,12 @@ SUBMISSIONS is nbgrader's layout ``<dir>/<student_id>/<assignment>/<notebook>.ip
 ``grades.csv`` and ``grades.json`` (one row per submitted notebook, with the seed of the hidden
 tests' random cases), ``feedback/`` (HTML without hidden tests, for students) and ``autograded/``
 (the executed notebooks, for the instructor). See ``docs/grading.md``.
+
+    course-grade ~/course/submitted --course ~/course   # grade into a course folder's gradebook
+
+``--course DIR`` grades with the course folder's source and records the graded notebooks in its
+gradebook (``course_tools.classroom``: auto scores and late penalties, hand grades kept), as
+``python -m course_tools.classroom grade`` does; see ``docs/classroom.md``.
 """
 
 from __future__ import annotations
@@ -169,8 +175,16 @@ def main(argv=None) -> int:
     ap.add_argument(
         "--out",
         type=pathlib.Path,
-        default=ROOT / "grading",
-        help="output folder (default grading/)",
+        default=None,
+        help="output folder (default grading/; with --course, DIR/grading/<SUBMISSIONS' name>)",
+    )
+    ap.add_argument(
+        "--course",
+        type=pathlib.Path,
+        default=None,
+        metavar="DIR",
+        help="an instructor's course folder (python -m course_tools.classroom init): grade with "
+        "its source and record the grades in its gradebook, as the classroom's grade command does",
     )
     ap.add_argument(
         "--workers", type=int, default=None, help="parallel workers (default: number of CPUs)"
@@ -250,15 +264,37 @@ def main(argv=None) -> int:
             ap.error(
                 f"--{name.replace('_', '-')} must be a positive number; got {getattr(args, name)}"
             )
+    sources, out = args.source, args.out or ROOT / "grading"
+    if args.course is not None:
+        from course_tools.classroom import course as classroom
+        from course_tools.classroom import gradebook
+
+        try:
+            sources = sources or [classroom.source_dir(args.course)]
+        except ValueError as exc:
+            ap.error(f"--course: {exc}")
+        out = args.out or (
+            args.course.expanduser().resolve() / "grading" / args.submissions.resolve().name
+        )
     rows = grade_batch(
         args.submissions,
-        args.out,
+        out,
         workers=args.workers,
         settings=settings,
-        sources=args.source,
+        sources=sources,
         workspace=args.workspace,
         progress=not args.quiet,
         overlay=args.overlay,
     )
+    if args.course is not None:
+        try:
+            result = gradebook.record_results(args.course, out)
+        except ValueError as exc:
+            print(f"grade: the grades were not recorded in {args.course}: {exc}", file=sys.stderr)
+            return 2
+        if not args.quiet:
+            print(
+                f"recorded {len(result['recorded'])} notebook(s) in the gradebook of {args.course}"
+            )
     bad = [r for r in rows if r["status"] == STATUS_ERROR]
     return 1 if bad else 0
