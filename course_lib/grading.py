@@ -1034,34 +1034,48 @@ def _student_file(filename) -> bool:
 
 
 def _profile(frame, event, arg):
-    if _trip.raising:
+    # called for every call and return while armed: the common cases (a known file name, a code
+    # object that is not blocked) cost a few dictionary look-ups
+    trip = _trip
+    if trip.raising:
         return
     if event == "call":
         code = frame.f_code
-        if code not in _trip.trusted and _student_file(code.co_filename):
-            _trip.depth += 1
-        if code in _trip.wrappers:  # a decorator's wrapper: the function it wraps decides
+        if code not in trip.trusted:
+            student = trip.files.get(code.co_filename)
+            if student is None:
+                student = _student_file(code.co_filename)
+            if student:
+                trip.depth += 1
+        if code in trip.wrappers:  # a decorator's wrapper: the function it wraps decides
             inner = _getattr(frame.f_locals.get("func"), "__code__", None)
-            name = _trip.blocked.get(inner)
+            name = trip.blocked.get(inner)
         else:
-            name = _trip.blocked.get(code)
+            name = trip.blocked.get(code)
         if name is not None:
             back = frame.f_back
-            while back is not None and back.f_code in _trip.wrappers:
+            while back is not None and back.f_code in trip.wrappers:
                 back = back.f_back
             caller = back.f_code if back is not None else None
             if caller is None or not (
-                caller in _trip.trusted or caller.co_filename in _trip.course_files
+                caller in trip.trusted or caller.co_filename in trip.course_files
             ):
                 _violate(name, "call")
     elif event == "return":
+        if trip.depth <= 0:
+            return
         code = frame.f_code
-        if _trip.depth > 0 and code not in _trip.trusted and _student_file(code.co_filename):
-            _trip.depth -= 1
+        if code in trip.trusted:
+            return
+        student = trip.files.get(code.co_filename)
+        if student is None:
+            student = _student_file(code.co_filename)
+        if student:
+            trip.depth -= 1
             back = frame.f_back
-            if back is not None and back.f_code in _trip.trusted and _trip.restore is not None:
-                _trip.restore(light=True)  # back to the test: undo what the checker relies on
-    elif event == "c_call" and _trip.depth > 0 and arg in _thread_starters:
+            if back is not None and back.f_code in trip.trusted and trip.restore is not None:
+                trip.restore(light=True)  # back to the test: undo what the checker relies on
+    elif event == "c_call" and trip.depth > 0 and arg in _thread_starters:
         _violate("threads", "a thread started")
 
 

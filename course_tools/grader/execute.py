@@ -371,7 +371,9 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
         startup_timeout=settings.startup_timeout,
         allow_errors=True,
         interrupt_on_timeout=True,
-        extra_arguments=["--HistoryManager.hist_file=:memory:"],
+        # plain tracebacks (each frame's file, line and source line): IPython's default, with
+        # context lines highlighted, costs a large share of a failing submission's time
+        extra_arguments=["--HistoryManager.hist_file=:memory:", "--InteractiveShell.xmode=Plain"],
         kernel_manager_class=kernel_manager_for(box),
         shutdown_kernel="immediate",
         timeout_func=lambda cell: cell_timeout(cell, settings),
