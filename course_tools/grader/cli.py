@@ -35,7 +35,7 @@ import time
 
 from .common import ROOT, STATUS_ERROR, Settings
 from .discover import discover, prepare_course
-from .execute import base_row, grade_one, worker_init
+from .execute import base_row, grade_one, warm_up, worker_init
 from .export import format_points, write_grades_csv
 from .sandbox import check_sandbox, prepare_bytecode, prepare_matplotlib_cache
 
@@ -114,9 +114,10 @@ def _run_pool(subs, workers, workspace, course, settings, out, progress, stream)
     attempts = {i: 0 for i in range(len(subs))}
     pending = list(range(len(subs)))
     done = 0
-    ctx = multiprocessing.get_context(
-        "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
-    )
+    fork = "fork" in multiprocessing.get_all_start_methods()
+    ctx = multiprocessing.get_context("fork" if fork else "spawn")
+    if fork:
+        warm_up(settings)
     while pending:
         todo, pending = pending, []
         with cf.ProcessPoolExecutor(

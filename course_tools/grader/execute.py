@@ -257,6 +257,25 @@ def worker_init(workspace: str, course: dict, settings: Settings, out_dir: str) 
     )
 
 
+def warm_up(settings: Settings) -> None:
+    """Import and build, once, what grading a submission needs in the parent process.
+
+    nbgrader's preprocessors and gradebook, the execution classes and the feedback exporter with
+    its templates: workers forked afterwards share them instead of each importing and compiling
+    them on its first submission.
+    """
+    if not isinstance(settings, Settings):
+        raise TypeError(f"settings must be a Settings; got {type(settings).__name__}.")
+    import nbgrader.api  # noqa: F401 - imported for the workers
+    import nbgrader.preprocessors  # noqa: F401
+
+    _classes()
+    if settings.feedback:
+        from .feedback import feedback_exporter
+
+        feedback_exporter()
+
+
 def base_row(sub: Submission, info: NotebookInfo | None) -> dict:
     return {
         "student": sub.student,

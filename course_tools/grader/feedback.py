@@ -66,21 +66,17 @@ def _feedback_exporter_class(html_exporter):
     return FeedbackExporter
 
 
-def write_feedback(
-    nb, info: NotebookInfo, sub: Submission, resources: dict, score: float, out: pathlib.Path
-):
-    """Feedback HTML (nbgrader's feedback template) of the notebook without its hidden tests."""
-    import nbgrader
-    from nbconvert.exporters import HTMLExporter
-    from traitlets.config import Config
+def feedback_exporter():
+    """The exporter of the feedback pages, built once per process (with its templates loaded).
 
-    redacted = nbformat.from_dict(
-        redact_hidden_tests(
-            nb, [source_of(c) for c in info.source["cells"] if HIDDEN_BEGIN in source_of(c)]
-        )
-    )
+    Built in the batch's parent before its workers are forked, it is shared by all of them.
+    """
     exporter = _WORKER.get("exporter")
     if exporter is None:
+        import nbgrader
+        from nbconvert.exporters import HTMLExporter
+        from traitlets.config import Config
+
         base = pathlib.Path(nbgrader.__file__).parent / "server_extensions" / "formgrader"
         c = Config()
         c.HTMLExporter.template_name = "feedback"
@@ -91,7 +87,25 @@ def write_feedback(
         c.HTMLExporter.extra_template_paths = [
             str(base / "static" / "node_modules" / "bootstrap" / "dist" / "css")
         ]
-        exporter = _WORKER["exporter"] = _feedback_exporter_class(HTMLExporter)(config=c)
+        exporter = _feedback_exporter_class(HTMLExporter)(config=c)
+        # the first page loads and compiles the templates
+        empty = nbformat.v4.new_notebook()
+        res = {"nbgrader": {"notebook": "-", "score": 0, "max_score": 0, "late_penalty": 0}}
+        exporter.from_notebook_node(empty, resources=res)
+        _WORKER["exporter"] = exporter
+    return exporter
+
+
+def write_feedback(
+    nb, info: NotebookInfo, sub: Submission, resources: dict, score: float, out: pathlib.Path
+):
+    """Feedback HTML (nbgrader's feedback template) of the notebook without its hidden tests."""
+    redacted = nbformat.from_dict(
+        redact_hidden_tests(
+            nb, [source_of(c) for c in info.source["cells"] if HIDDEN_BEGIN in source_of(c)]
+        )
+    )
+    exporter = feedback_exporter()
     res = {
         "nbgrader": {
             "notebook": f"{sub.assignment}/{sub.notebook}",
