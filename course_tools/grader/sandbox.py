@@ -160,6 +160,8 @@ class Sandbox:
             f"resource.setrlimit(resource.RLIMIT_FSIZE, ({s.file_size_limit}, "
             f"{s.file_size_limit}))\n"
             "resource.setrlimit(resource.RLIMIT_CORE, (0, 0))\n"
+            # no debugger in a grading kernel: ipykernel then skips importing debugpy
+            "sys.modules['debugpy'] = None\n"
             f"sys.argv = ['ipykernel_launcher', '-f', {connection_file!r}] + {extra!r}\n"
             "runpy.run_module('ipykernel_launcher', run_name='__main__', alter_sys=True)\n"
         )
