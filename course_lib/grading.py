@@ -604,13 +604,13 @@ class _Guard:
                     if cb not in before and not _from_library(cb):
                         cbs.remove(cb)
                         self.note(f"event callback {ev!r} registered")
-        profile = sys.getprofile()
-        if _trip.exercise is not None and profile is _profile:
-            profile = self.trace[1]  # the tripwire's own, while it is armed
-        if (sys.gettrace(), profile) != self.trace:
-            sys.settrace(self.trace[0])
-            if _trip.exercise is None or sys.getprofile() is not _profile:
-                sys.setprofile(self.trace[1])
+        trace = sys.gettrace()
+        if _trip.exercise is not None and trace is _tracer:
+            trace = self.trace[0]  # the tripwire's own, while it is armed
+        if (trace, sys.getprofile()) != self.trace:
+            if _trip.exercise is None or sys.gettrace() is not _tracer:
+                sys.settrace(self.trace[0])
+            sys.setprofile(self.trace[1])
             self.note("trace or profile function set")
 
 
@@ -920,9 +920,8 @@ _BLOCKED_EVENTS = frozenset(
 )
 _FRAME_ATTRS = frozenset({"tb_frame", "gi_frame", "cr_frame", "ag_frame", "f_back"})
 _COURSE_DIR = __file__.rsplit("/", 1)[0] + "/"
-_get_profile, _set_profile, _getframe = sys.getprofile, sys.setprofile, sys._getframe
+_get_trace, _set_trace, _getframe = sys.gettrace, sys.settrace, sys._getframe
 _get_ident = __import__("_thread").get_ident
-_thread_starters = ()
 _perf_counter = None
 
 
@@ -935,6 +934,11 @@ class _Trip:
         self.blocked = {}  # code object -> qualified name of the course function
         self.course_files = frozenset()
         self.trusted = set()  # code objects of the running test (may call anything)
+        # the names (co_name) of the code objects above and below: a code object can equal one of
+        # them only if it has its name, which is much cheaper to look up than the code itself
+        self.trusted_names = frozenset()
+        self.blocked_names = frozenset()
+        self.wrapper_names = set()
         self.violations = []  # (exercise, name, where)
         self.rules = {}  # exercise -> allowed names, as given by the grader (authoritative)
         self.modules_seen = 0
@@ -978,6 +982,7 @@ def _course_functions():
                     wrapper = _getattr(fn, "__code__", None)
                     if wrapper is not None:
                         _trip.wrappers.add(wrapper)
+                        _trip.wrapper_names.add(wrapper.co_name)
                     fn, depth = fn.__wrapped__, depth + 1
                 code = _getattr(fn, "__code__", None)
                 if code is None or not code.co_filename.startswith(_COURSE_DIR):
@@ -1033,50 +1038,84 @@ def _student_file(filename) -> bool:
     return known
 
 
-def _profile(frame, event, arg):
-    # called for every call and return while armed: the common cases (a known file name, a code
-    # object that is not blocked) cost a few dictionary look-ups
+def _tracer(frame, event, arg):
+    """The tripwire's trace function: called at the start of every Python frame while armed.
+
+    A call of a blocked course function is refused unless its caller is the test or the course's
+    own code. Frames of the student's code (and only those) are traced further, for their return
+    (see :func:`_student_return`); no line events are asked for.
+    """
     trip = _trip
-    if trip.raising:
-        return
-    if event == "call":
-        code = frame.f_code
-        if code not in trip.trusted:
-            student = trip.files.get(code.co_filename)
-            if student is None:
-                student = _student_file(code.co_filename)
-            if student:
-                trip.depth += 1
-        if code in trip.wrappers:  # a decorator's wrapper: the function it wraps decides
-            inner = _getattr(frame.f_locals.get("func"), "__code__", None)
-            name = trip.blocked.get(inner)
-        else:
-            name = trip.blocked.get(code)
-        if name is not None:
-            back = frame.f_back
-            while back is not None and back.f_code in trip.wrappers:
-                back = back.f_back
-            caller = back.f_code if back is not None else None
-            if caller is None or not (
-                caller in trip.trusted or caller.co_filename in trip.course_files
-            ):
-                _violate(name, "call")
-    elif event == "return":
-        if trip.depth <= 0:
-            return
-        code = frame.f_code
-        if code in trip.trusted:
-            return
+    if trip.raising or event != "call":
+        return None
+    code = frame.f_code
+    co_name = code.co_name
+    student = False
+    if co_name not in trip.trusted_names or code not in trip.trusted:
         student = trip.files.get(code.co_filename)
         if student is None:
             student = _student_file(code.co_filename)
         if student:
+            trip.depth += 1
+    name = None
+    if co_name in trip.wrapper_names and code in trip.wrappers:
+        # a decorator's wrapper: the function it wraps decides
+        inner = _getattr(frame.f_locals.get("func"), "__code__", None)
+        name = trip.blocked.get(inner)
+    elif co_name in trip.blocked_names:
+        name = trip.blocked.get(code)
+    if name is not None:
+        back = frame.f_back
+        while back is not None and back.f_code in trip.wrappers:
+            back = back.f_back
+        caller = back.f_code if back is not None else None
+        if caller is None or not (
+            caller in trip.trusted or caller.co_filename in trip.course_files
+        ):
+            _violate(name, "call")
+    if not student:
+        return None
+    frame.f_trace_lines = False
+    return _student_return
+
+
+def _student_return(frame, event, arg):
+    """Local trace function of a frame of the student's code: its return ends it."""
+    trip = _trip
+    if trip.raising or trip.exercise is None:
+        return None
+    if event == "return":
+        if trip.depth > 0:
             trip.depth -= 1
             back = frame.f_back
-            if back is not None and back.f_code in trip.trusted and trip.restore is not None:
+            if (
+                back is not None
+                and back.f_code.co_name in trip.trusted_names
+                and back.f_code in trip.trusted
+                and trip.restore is not None
+            ):
                 trip.restore(light=True)  # back to the test: undo what the checker relies on
-    elif event == "c_call" and trip.depth > 0 and arg in _thread_starters:
-        _violate("threads", "a thread started")
+        return None
+    return _student_return
+
+
+def _thread_starter(start):
+    """``start`` (a function of ``_thread`` that starts a thread), refused to the student's code
+    while the tripwire is armed (a new thread would run without it)."""
+
+    def start_thread(*args, **kwargs):
+        trip = _trip
+        if (
+            trip.exercise is not None
+            and trip.depth > 0
+            and not trip.raising
+            and _get_ident() == trip.thread
+        ):
+            _violate("threads", "a thread started")
+        return start(*args, **kwargs)
+
+    start_thread.__name__ = start_thread.__qualname__ = _getattr(start, "__name__", "start")
+    return start_thread
 
 
 def _audit(event, args):
@@ -1104,12 +1143,12 @@ def _audit(event, args):
 
 
 def _install():
-    global _thread_starters
     if _trip.hook:
         return
     import _thread
     import importlib
     import pkgutil
+    import threading
 
     import course_lib
 
@@ -1119,14 +1158,15 @@ def _install():
                 importlib.import_module(info.name)
             except ImportError:  # pragma: no cover - a module that needs an optional package
                 pass
-    _thread_starters = _tuple(
-        f
-        for f in (
-            _getattr(_thread, n, None)
-            for n in ("start_new_thread", "start_joinable_thread", "start_new")
-        )
-        if f is not None
-    )
+    # every way of starting a thread goes through these (threading keeps its own references)
+    for module, names in (
+        (_thread, ("start_new_thread", "start_joinable_thread", "start_new")),
+        (threading, ("_start_new_thread", "_start_joinable_thread")),
+    ):
+        for n in names:
+            start = _getattr(module, n, None)
+            if start is not None:
+                _setattr(module, n, _thread_starter(start))
     sys.addaudithook(_audit)
     _trip.hook = True
 
@@ -1144,14 +1184,17 @@ def _arm(exercise, allowed, trusted=()):
     # is the function rational.evaluate itself)
     permitted = {code for name, code in functions.items() if _is_allowed(name, _trip.allowed)}
     _trip.blocked = {code: name for name, code in functions.items() if code not in permitted}
+    _trip.blocked_names = frozenset(code.co_name for code in _trip.blocked)
     _trip.trusted = set(trusted)
+    # _reference (check's own call of the reference) joins the trusted code while it runs
+    _trip.trusted_names = frozenset([c.co_name for c in _trip.trusted] + ["_reference"])
     _trip.depth = 0
     _trip.raising = False
     _trip.thread = _get_ident()
     _trip.files = {}
     _trip.cell_prefixes = _cell_prefixes()
-    previous = _get_profile()
-    _set_profile(_profile)
+    previous = _get_trace()
+    _set_trace(_tracer)
     _trip.exercise = exercise
     return previous
 
@@ -1177,8 +1220,9 @@ def _disarm(previous):
     _trip.exercise = None
     _trip.raising = False
     _trip.depth = 0
-    _set_profile(previous)
+    _set_trace(previous)
     _trip.trusted = set()
+    _trip.trusted_names = frozenset()
 
 
 def _is_allowed(name, allowed) -> bool:
@@ -1231,11 +1275,11 @@ def exercise_test(exercise, allowed=()):
     that ``allowed`` does not list fails with :class:`ForbiddenCall` when it comes from anything
     but the test itself or the course's own code, whatever path led to it (an alias, ``getattr``,
     ``importlib``, ``sys.modules``, ``exec``, a thread); reading the interpreter's frames, the
-    garbage collector's objects, the course's source files or ``/proc``, replacing code objects or
-    the profile function, and starting processes fail the same way. Anything the student's code
-    rebinds is put back (by the grader's guard) each time it returns to the test. The test fails
-    when any such call was attempted, even if the student's code caught the error. The name is
-    bound to ``None`` afterwards, so the test's values are gone.
+    garbage collector's objects, the course's source files or ``/proc``, replacing code objects,
+    the trace or profile function, and starting threads or processes fail the same way. Anything
+    the student's code rebinds is put back (by the grader's guard) each time it returns to the
+    test. The test fails when any such call was attempted, even if the student's code caught the
+    error. The name is bound to ``None`` afterwards, so the test's values are gone.
 
     Parameters
     ----------
