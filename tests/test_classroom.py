@@ -401,13 +401,16 @@ def test_merge_checks_the_shards(tmp_path):
 
 
 def _sandbox_sees_this_checkout() -> bool:
-    """The grader's sandbox imports the environment's installed course_lib (no PYTHONPATH): is it
-    this checkout's?"""
+    """The grader (a process started with this environment) binds the course_lib it imports into
+    its sandbox: is it this checkout's?"""
     code = "import course_lib; print(course_lib.__file__)"
+    env = {"PATH": os.environ.get("PATH", "")}
+    if os.environ.get("PYTHONPATH"):
+        env["PYTHONPATH"] = os.environ["PYTHONPATH"]
     proc = subprocess.run(
         [sys.executable, "-c", code],
         cwd="/",
-        env={"PATH": os.environ.get("PATH", "")},
+        env=env,
         capture_output=True,
         text=True,
     )
@@ -427,7 +430,7 @@ def test_sharded_grading_equals_unsharded(course_dir, tmp_path):
 
     if not _sandbox_sees_this_checkout():
         pytest.skip(
-            "the environment's installed course_lib is another checkout's (the sandbox uses it)"
+            "the grader would import another checkout's course_lib (its sandbox binds that one)"
         )
 
     chapter = S.load_chapter(

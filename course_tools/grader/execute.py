@@ -129,12 +129,30 @@ def _classes():
                 with self.setup_kernel(stdout=log, stderr=log, stdin=subprocess.DEVNULL):
                     self._run_cells(resources)
             finally:
+                self._stop_what_is_left()
                 if log is not subprocess.DEVNULL:
                     log.close()
             self.set_widgets_metadata()
             for index in self._truncated:
                 self.events.append(("truncated", index))
             return self.nb, self.resources
+
+        def _stop_what_is_left(self):
+            """Stop a kernel and close a client that nbclient's clean-up left behind (a kernel
+            that started too late, say): a kernel left running would keep its sockets, and the
+            worker would wait on them for ever when their context is collected."""
+            km, kc = getattr(self, "km", None), getattr(self, "kc", None)
+            if kc is not None:
+                try:
+                    kc.stop_channels()
+                except Exception:  # noqa: BLE001 - already closed
+                    pass
+            if km is not None:
+                try:
+                    if run_sync(km.is_alive)():
+                        run_sync(km.shutdown_kernel)(now=True)
+                except Exception:  # noqa: BLE001 - already gone
+                    pass
 
         def _run_cells(self, resources):
             info = self.wait_for_reply(self.kc.kernel_info())
