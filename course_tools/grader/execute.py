@@ -129,12 +129,30 @@ def _classes():
                 with self.setup_kernel(stdout=log, stderr=log, stdin=subprocess.DEVNULL):
                     self._run_cells(resources)
             finally:
+                self._stop_what_is_left()
                 if log is not subprocess.DEVNULL:
                     log.close()
             self.set_widgets_metadata()
             for index in self._truncated:
                 self.events.append(("truncated", index))
             return self.nb, self.resources
+
+        def _stop_what_is_left(self):
+            """Stop a kernel and close a client that nbclient's clean-up left behind (a kernel
+            that started too late, say): a kernel left running would keep its sockets, and the
+            worker would wait on them for ever when their context is collected."""
+            km, kc = getattr(self, "km", None), getattr(self, "kc", None)
+            if kc is not None:
+                try:
+                    kc.stop_channels()
+                except Exception:  # noqa: BLE001 - already closed
+                    pass
+            if km is not None:
+                try:
+                    if run_sync(km.is_alive)():
+                        run_sync(km.shutdown_kernel)(now=True)
+                except Exception:  # noqa: BLE001 - already gone
+                    pass
 
         def _run_cells(self, resources):
             info = self.wait_for_reply(self.kc.kernel_info())
@@ -257,6 +275,25 @@ def worker_init(workspace: str, course: dict, settings: Settings, out_dir: str) 
     )
 
 
+def warm_up(settings: Settings) -> None:
+    """Import and build, once, what grading a submission needs in the parent process.
+
+    nbgrader's preprocessors and gradebook, the execution classes and the feedback exporter with
+    its templates: workers forked afterwards share them instead of each importing and compiling
+    them on its first submission.
+    """
+    if not isinstance(settings, Settings):
+        raise TypeError(f"settings must be a Settings; got {type(settings).__name__}.")
+    import nbgrader.api  # noqa: F401 - imported for the workers
+    import nbgrader.preprocessors  # noqa: F401
+
+    _classes()
+    if settings.feedback:
+        from .feedback import feedback_exporter
+
+        feedback_exporter()
+
+
 def base_row(sub: Submission, info: NotebookInfo | None) -> dict:
     return {
         "student": sub.student,
@@ -362,8 +399,8 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
         },
         "metadata": {"path": str(box.work)},
     }
-    for pp in (OverwriteCells(), CheckCellMetadata()):
-        nb, resources = pp.preprocess(nb, resources)
+    nb, resources = OverwriteCells().preprocess(nb, resources)
+    nb, resources = _check_cell_metadata(nb, resources, CheckCellMetadata)
 
     Execute, _ = _classes()
     ex = Execute(
@@ -371,7 +408,9 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
         startup_timeout=settings.startup_timeout,
         allow_errors=True,
         interrupt_on_timeout=True,
-        extra_arguments=["--HistoryManager.hist_file=:memory:"],
+        # plain tracebacks (each frame's file, line and source line): IPython's default, with
+        # context lines highlighted, costs a large share of a failing submission's time
+        extra_arguments=["--HistoryManager.hist_file=:memory:", "--InteractiveShell.xmode=Plain"],
         kernel_manager_class=kernel_manager_for(box),
         shutdown_kernel="immediate",
         timeout_func=lambda cell: cell_timeout(cell, settings),
@@ -499,6 +538,26 @@ def _grade_into(sub: Submission, info: NotebookInfo, row: dict) -> None:
     if settings.feedback:
         row["feedback"] = str(write_feedback(nb, info, sub, resources, score, out))
     shutil.rmtree(job, ignore_errors=True)
+
+
+def _check_cell_metadata(nb, resources, checker):
+    """nbgrader's ``CheckCellMetadata`` of the rebuilt notebook, once per layout of its metadata.
+
+    The check reads only each cell's type and nbgrader metadata, all of which come from the
+    course's source whatever the student handed in, so a worker checks each distinct sequence of
+    them once; a notebook whose sequence differs from those already checked (an added cell, say)
+    is checked in full.
+    """
+    key = json.dumps(
+        [(c.get("cell_type"), c.get("metadata", {}).get("nbgrader")) for c in nb.cells],
+        sort_keys=True,
+        default=repr,
+    )
+    checked = _WORKER.setdefault("metadata_checked", set())
+    if key not in checked:
+        nb, resources = checker().preprocess(nb, resources)
+        checked.add(key)
+    return nb, resources
 
 
 def _refused_exercises(report, info: NotebookInfo, flags: list) -> set:
