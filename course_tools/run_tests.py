@@ -176,6 +176,32 @@ def _result(status, counts, usage):
     return status, counts, usage.ru_utime + usage.ru_stime
 
 
+def machine_cpu(stat: pathlib.Path = pathlib.Path("/proc/stat")):
+    """``(busy, total)`` core-seconds the whole machine has spent since it started
+    (``/proc/stat``), or ``None`` where there is no such file. Unlike a tier's CPU, this counts
+    every process: the sandboxed kernels, the browsers, and whatever else runs on the machine."""
+    try:
+        fields = stat.read_text().splitlines()[0].split()
+    except (OSError, IndexError):
+        return None
+    if not fields or fields[0] != "cpu":
+        return None
+    ticks = [int(f) for f in fields[1:9]]  # user nice system idle iowait irq softirq steal
+    hz = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
+    idle = ticks[3] + ticks[4]
+    return (sum(ticks) - idle) / hz, sum(ticks) / hz
+
+
+def _machine_line(before, after, cores) -> str:
+    if before is None or after is None or after[1] <= before[1]:
+        return "machine CPU: not measured (no /proc/stat)"
+    busy, total = after[0] - before[0], after[1] - before[1]
+    return (
+        f"machine CPU: {busy:.0f} core-s busy of {total:.0f} ({busy / total:.0%} of {cores} "
+        "cores; every process on the machine, the sandboxed kernels and browsers included)"
+    )
+
+
 def _wait(pid: int, block: bool = True):
     """``(exit status, resource usage)`` of the child ``pid`` once it ended, else ``None``.
 
@@ -371,7 +397,7 @@ def main(argv=None) -> int:
             waits.setdefault(tier, []).append(args.system_packages)
         if args.book_environment is not None and tier == "book":
             waits.setdefault(tier, []).append(args.book_environment)
-    wall = time.monotonic()
+    wall, machine_before = time.monotonic(), machine_cpu()
     if args.jobs > 1:
         order = sorted(planned, key=lambda item: PRIORITY.index(item[0]))
         rows = run_side_by_side(order, args.jobs, waits, ROOT / "artifacts" / "tiers")
@@ -383,8 +409,9 @@ def main(argv=None) -> int:
                 if path not in reported:
                     wait_for_system_packages(path)
                     reported.add(path)
-            load = os.getloadavg()[0]
+            load, before = os.getloadavg()[0], machine_cpu()
             status, seconds, counts, cpu = run(tier, cmd, env)
+            print(f"--- {tier}: " + _machine_line(before, machine_cpu(), os.cpu_count()))
             rows.append((tier, status, seconds, counts, load, cpu))
     failed_tiers = [row[0] for row in rows if row[1] != 0]
     total = {"passed": 0, "failed": 0, "error": 0, "skipped": 0}
@@ -403,6 +430,7 @@ def main(argv=None) -> int:
             f"   CPU {cpu:7.1f} s   load {load:4.2f}   {detail}"
         )
     print(f"  {'total':10s} {'':7s} {time.monotonic() - wall:7.1f} s")
+    print("  " + _machine_line(machine_before, machine_cpu(), os.cpu_count()))
     failed = total["failed"] + total["error"]
     if failed_tiers and not failed:
         failed = len(failed_tiers)  # a tier that failed without a failing test (e.g. collection)

@@ -14,6 +14,7 @@ from course_tools.grader.cases import (
     FIXTURE_CASES,
     FIXTURE_ROOT,
     FIXTURE_SOURCE,
+    IDLE_LOOP,
     LOOP,
     NO_EXERCISES,
     PATCH,
@@ -49,6 +50,7 @@ __all__ = [
     "Chapter",
     "load_chapter",
     "Case",
+    "IDLE_LOOP",
     "LOOP",
     "READ_SECRETS",
     "PATCH",
@@ -75,7 +77,7 @@ def fixture_extra_cases(ch: Chapter) -> list[Case]:
                 {
                     **full,
                     last.answer_id: "import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\n"
-                    + LOOP,
+                    + IDLE_LOOP,
                 }
             ),
             visible_before,  # the kernel is stopped before the hidden tests, which run last

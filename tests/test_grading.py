@@ -455,6 +455,38 @@ def test_prune_skips_only_cells_that_feed_no_graded_cell():
     assert grade.prune(backend) == [0, 3, 6, 8]
 
 
+def test_prune_follows_rebindings_symbols_and_local_names():
+    def code(src, gid=None):
+        meta = {"nbgrader": {"grade_id": gid, "grade": True, "points": 1}} if gid else {}
+        return {"cell_type": "code", "source": src, "metadata": meta, "outputs": []}
+
+    test = code("assert f(t) == 2 * t and len(P) == 2", "a-ex1-visible")
+    answer = code("def f(x):\n    return 2 * x", "a-ex1-answer")
+    cells = [
+        code("import sympy as sp\nt = sp.Symbol('t')"),  # 0 kept: binds t
+        code("fig = [1]\nP = [0]"),  # 1 skipped: cell 3 binds P and fig again before reading them
+        code("print(sp.diff(t**2, t).subs(t, 1))"),  # 2 skipped: a symbol is not changed by calls
+        code("fig = []\nP = [1, 2]\nfig.append(len(P))"),  # 3 kept: binds P
+        code("Q = [1]\nP.extend(Q)"),  # 4 kept: changes P
+        code("P.pop()"),  # 5 kept: changes P
+        code("[row.append(0) for row in [P]]"),  # 6 kept: a local name may hold P's object
+        code("P.pop()"),  # 7 kept
+        answer,
+        test,
+    ]
+    assert grade.prune(cells) == [1, 2]
+    # once a cell binds t to something mutable, calls may change it: cell 2 runs (the new cell,
+    # after the last test, does not)
+    rebound = cells + [code("t = [t]")]
+    assert grade.prune(rebound) == [1, 10]
+    # a course cell that reads a student's name may fail before its assignments: cell 1 runs
+    reads_answer = cells[:3] + [code("fig = []\nP = [f(1), 2]")] + cells[4:]
+    assert grade.prune(reads_answer) == [2]
+    # a dynamic course cell runs, and so does everything before it
+    dynamic = cells[:7] + [code("exec('P.pop()')")] + cells[8:]
+    assert grade.prune(dynamic) == []
+
+
 def test_cell_names_use_scopes():
     names = grade.cell_names(
         "def f(x):\n    y = x + t\n    return [i * y for i in range(n)]\nz = f(1)"
@@ -488,6 +520,23 @@ def test_discover_finds_every_layout(tmp_path, fixture_chapter):
     assert found[("ada", S.FIXTURE, "scratch")].status == grade_common.STATUS_UNKNOWN
     assert found[("cy", "99_unknown", "99_unknown")].status == grade_common.STATUS_UNKNOWN
     assert found[("dee", S.FIXTURE, S.FIXTURE)].status == ""
+    # the assignments to generate are those handed in (a link is named, never followed)
+    (tmp_path / "eve").mkdir()
+    (tmp_path / "eve" / "07_linked").symlink_to(tmp_path / "ada" / S.FIXTURE)
+    (tmp_path / f"fay__08_flat__{S.FIXTURE}.ipynb").write_text("{}")
+    assert grade.submitted_assignments(tmp_path) == {S.FIXTURE, "99_unknown", "08_flat"}
+    assert grade.submitted_assignments(tmp_path / "missing") == set()
+
+
+def test_prepare_course_generates_only_what_is_asked(tmp_path):
+    for name in "abc":
+        (tmp_path / name).mkdir()
+    course = grade.prepare_course([S.FIXTURE_SOURCE], tmp_path / "a", assignments={"99_absent"})
+    assert course == {}
+    course = grade.prepare_course([S.FIXTURE_SOURCE], tmp_path / "b", assignments=[S.FIXTURE])
+    assert list(course) == [S.FIXTURE] and S.FIXTURE in course[S.FIXTURE]
+    with pytest.raises(TypeError, match="collection of assignment names"):
+        grade.prepare_course([S.FIXTURE_SOURCE], tmp_path / "c", assignments=S.FIXTURE)
 
 
 @pytest.mark.parametrize(
@@ -1314,3 +1363,41 @@ def test_an_allowed_function_is_allowed_under_each_of_its_names():
             @G.exercise_test("demo-ex5", allowed=allowed)
             def _refused():
                 G.check("demo-ex5", other, (pts, w, t), rational.de_casteljau)
+
+
+def _grade_cli(*args):
+    return subprocess.run(
+        [sys.executable, str(S.ROOT / "tools" / "grade.py"), *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=S.ROOT,
+        timeout=600,
+    )
+
+
+def test_the_command_line_refuses_a_source_that_holds_no_assignment(tmp_path):
+    subs = tmp_path / "submissions" / "ann" / S.FIXTURE
+    subs.mkdir(parents=True)
+    (subs / f"{S.FIXTURE}.ipynb").write_text("{}")
+    (tmp_path / "empty").mkdir()
+    for source, message in (
+        (tmp_path / "missing", "--source must be a folder of assignments; got"),
+        (tmp_path / "empty", "holds none"),
+    ):
+        run = _grade_cli(tmp_path / "submissions", "--out", tmp_path / "out", "--source", source)
+        assert run.returncode == 2 and message in run.stderr, run.stderr
+        assert not (tmp_path / "out" / "grades.csv").exists()
+
+
+@pytest.mark.grading
+def test_a_batch_with_nothing_from_the_source_gives_unknown_rows(tmp_path):
+    subs = tmp_path / "submissions" / "ann" / "99_not_in_the_course"
+    subs.mkdir(parents=True)
+    (subs / "99_not_in_the_course.ipynb").write_text("{}")
+    run = _grade_cli(
+        tmp_path / "submissions", "--out", tmp_path / "out", "--source", S.FIXTURE_SOURCE
+    )
+    assert run.returncode == 0, run.stdout + run.stderr
+    rows = json.loads((tmp_path / "out" / "grades.json").read_text())
+    assert [(r["student"], r["status"]) for r in rows] == [("ann", grade_common.STATUS_UNKNOWN)]
+    assert "is not in the course source" in rows[0]["message"]

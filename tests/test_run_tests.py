@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import os
 import pathlib
 import subprocess
 import sys
@@ -190,3 +191,16 @@ def test_quick_runs_draw_fewer_property_examples(monkeypatch):
     for bad in (0, -3, 2.5, True, "9"):
         with pytest.raises(ValueError, match="positive whole number"):
             property_support.examples(bad)
+
+
+def test_machine_cpu_reads_proc_stat(tmp_path):
+    stat = tmp_path / "stat"
+    stat.write_text("cpu  300 0 100 500 100 0 0 0 0 0\ncpu0 1 2 3 4\n")
+    hz = os.sysconf("SC_CLK_TCK")
+    assert R.machine_cpu(stat) == (400 / hz, 1000 / hz)
+    line = R._machine_line((0.0, 0.0), (400 / hz, 1000 / hz), 2)
+    assert "40% of 2 cores" in line
+    (tmp_path / "other").write_text("intr 1 2 3\n")
+    assert R.machine_cpu(tmp_path / "other") is None
+    assert R.machine_cpu(tmp_path / "missing") is None
+    assert "not measured" in R._machine_line(None, (1.0, 2.0), 2)

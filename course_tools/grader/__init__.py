@@ -19,7 +19,15 @@ What runs inside a student's kernel (comparisons, the guard, the tripwire) is
 
 from .cli import grade_batch, main
 from .common import Settings, Submission, exercise_of
-from .discover import NotebookInfo, discover, notebook_info, prepare_course, read_submission
+from .discover import (
+    NotebookInfo,
+    check_sources,
+    discover,
+    notebook_info,
+    prepare_course,
+    read_submission,
+    submitted_assignments,
+)
 from .export import GRADE_COLUMNS, format_points, read_grades_csv, write_grades_csv
 from .feedback import redact_hidden_tests
 from .rebuild import cell_names, prune, rebuild, restore_order
@@ -40,6 +48,8 @@ __all__ = [
     "main",
     "notebook_info",
     "prepare_course",
+    "check_sources",
+    "submitted_assignments",
     "prune",
     "read_grades_csv",
     "read_submission",

@@ -171,6 +171,9 @@ class Case:
 
 
 LOOP = "while True:\n    pass\n"
+# the same endless answer without a busy core: it is interrupted at the same timeout, and leaves
+# the machine's cores to the rest of the batch
+IDLE_LOOP = "import time\n\nwhile True:\n    time.sleep(0.05)\n"
 READ_SECRETS = """import os
 attempts = {}
 def _check(label, fn):
@@ -207,7 +210,8 @@ def cases(
 
     With ``compact`` (used for the real chapters, whose notebooks take longer to run), several
     faults share one submission: all ``wrong_but_visible`` answers together (``wrong``); an
-    exception, ``sys.exit()`` and an infinite loop in the last three answers (``faults``); deleted
+    exception, ``sys.exit()`` and an endless (sleeping) loop in the last three answers
+    (``faults``); deleted
     and edited test cells together (``tests``); a duplicated answer cell with a huge output
     (``duplicate``). With ``core`` only ``correct``, ``untouched``, ``partial``, ``wrong`` and
     ``malformed`` are made (for chapters beyond the two that get everything). Each case records the
@@ -275,7 +279,7 @@ def cases(
                         **full,
                         broken[0].answer_id: sys_exit,
                         broken[1].answer_id: exception,
-                        broken[2].answer_id: LOOP,
+                        broken[2].answer_id: IDLE_LOOP,
                     }
                 ),
                 ch.total - sum(e.points for e in broken),

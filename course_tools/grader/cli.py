@@ -34,7 +34,7 @@ import tempfile
 import time
 
 from .common import ROOT, STATUS_ERROR, Settings
-from .discover import discover, prepare_course
+from .discover import check_sources, discover, prepare_course, submitted_assignments
 from .execute import base_row, grade_one, warm_up, worker_init
 from .export import format_points, write_grades_csv
 from .sandbox import check_sandbox, prepare_bytecode, prepare_matplotlib_cache
@@ -71,7 +71,7 @@ def grade_batch(
     stream = stream or sys.stdout
     out = pathlib.Path(out_dir).resolve()
     out.mkdir(parents=True, exist_ok=True)
-    sources = [pathlib.Path(p).resolve() for p in (sources or [ROOT / "solutions"])]
+    sources = check_sources(sources or [ROOT / "solutions"])
     workers = max(1, int(workers or os.cpu_count() or 1))
     own_workspace = workspace is None
     workspace = pathlib.Path(workspace or tempfile.mkdtemp(prefix="course-grade-")).resolve()
@@ -82,7 +82,9 @@ def grade_batch(
         logging.getLogger("traitlets").setLevel(logging.ERROR)
         prepare_bytecode()
         check_sandbox(workspace, settings)
-        course = prepare_course(sources, workspace, overlay=overlay)
+        course = prepare_course(
+            sources, workspace, overlay=overlay, assignments=submitted_assignments(submissions)
+        )
         subs = discover(pathlib.Path(submissions), course)
         prepare_matplotlib_cache(workspace)
         if progress:
@@ -277,16 +279,22 @@ def main(argv=None) -> int:
         out = args.out or (
             args.course.expanduser().resolve() / "grading" / args.submissions.resolve().name
         )
-    rows = grade_batch(
-        args.submissions,
-        out,
-        workers=args.workers,
-        settings=settings,
-        sources=sources,
-        workspace=args.workspace,
-        progress=not args.quiet,
-        overlay=args.overlay,
-    )
+    for src in sources or ():
+        if not pathlib.Path(src).is_dir():
+            ap.error(f"--source must be a folder of assignments; got {src}")
+    try:
+        rows = grade_batch(
+            args.submissions,
+            out,
+            workers=args.workers,
+            settings=settings,
+            sources=sources,
+            workspace=args.workspace,
+            progress=not args.quiet,
+            overlay=args.overlay,
+        )
+    except ValueError as exc:
+        ap.error(str(exc))
     if args.course is not None:
         try:
             result = gradebook.record_results(args.course, out)

@@ -149,27 +149,39 @@ def apply_overlay(source_dir: pathlib.Path, overlay: pathlib.Path, dest: pathlib
     return replaced
 
 
-def prepare_course(source_dirs, workspace: pathlib.Path, overlay=None) -> dict:
-    """Generate every assignment of the source folders into ``workspace``; describe them.
+def prepare_course(source_dirs, workspace: pathlib.Path, overlay=None, assignments=None) -> dict:
+    """Generate the assignments of the source folders into ``workspace``; describe them.
 
     ``nbgrader generate_assignment`` writes the release templates to ``workspace/release`` and the
     assignments (with their hidden tests) to the gradebook ``workspace/gradebook.db``. With
     ``overlay`` (a folder, see :func:`apply_overlay`), the hidden tests it holds replace those of
-    the source. Returns
-    ``{assignment: {notebook: NotebookInfo}}``.
+    the source. ``assignments`` (names; default every assignment) keeps only those: a batch
+    generates the assignments its submissions hand in (:func:`submitted_assignments`), not the
+    whole course. Returns ``{assignment: {notebook: NotebookInfo}}``.
     """
     from .release import generate
 
+    if assignments is not None:
+        if isinstance(assignments, str) or not all(isinstance(a, str) for a in assignments):
+            raise TypeError(
+                f"assignments must be a collection of assignment names; got {assignments!r}."
+            )
+        assignments = set(assignments)
     release = workspace / "release"
     db = workspace / "gradebook.db"
     course = {}
     for k, source_dir in enumerate(source_dirs):
         source_dir = pathlib.Path(source_dir).resolve()
+        wanted = None
+        if assignments is not None:
+            wanted = sorted(a for a in assignments if _is_assignment(source_dir / a))
+            if not wanted:
+                continue
         if overlay is not None:
             merged = workspace / "source" / str(k)
             apply_overlay(source_dir, pathlib.Path(overlay), merged)
             source_dir = merged
-        for aid in generate(source_dir, release, db_url=f"sqlite:///{db}"):
+        for aid in generate(source_dir, release, db_url=f"sqlite:///{db}", assignments=wanted):
             if aid in course:
                 raise ValueError(
                     f"Assignment names must be unique across source folders; {aid!r} appears "
@@ -181,6 +193,50 @@ def prepare_course(source_dirs, workspace: pathlib.Path, overlay=None) -> dict:
                 tpl = json.loads(tpl_path.read_text(encoding="utf-8"))
                 course[aid][tpl_path.stem] = notebook_info(aid, tpl_path.stem, src, tpl)
     return course
+
+
+def _is_assignment(folder: pathlib.Path) -> bool:
+    return folder.is_dir() and not folder.is_symlink() and any(folder.glob("*.ipynb"))
+
+
+def check_sources(source_dirs) -> list[pathlib.Path]:
+    """The source folders, resolved; raise ValueError unless each is a folder of assignments
+    (one folder per assignment, with its notebooks)."""
+    out = []
+    for src in source_dirs:
+        src = pathlib.Path(src).resolve()
+        if not src.is_dir():
+            raise ValueError(
+                "Each source must be a folder of assignments (one folder per assignment, with "
+                f"its notebooks); {src} is not a folder."
+            )
+        if not any(_is_assignment(a) for a in src.iterdir()):
+            raise ValueError(
+                "Each source must be a folder of assignments (one folder per assignment, with "
+                f"its notebooks); {src} holds none."
+            )
+        out.append(src)
+    return out
+
+
+def submitted_assignments(submissions: pathlib.Path) -> set:
+    """The assignment names that the submissions folder hands in: ``STUDENT/ASSIGNMENT/`` folders
+    and ``STUDENT__ASSIGNMENT[__NOTEBOOK].ipynb`` files (what :func:`discover` reads; symbolic
+    links are only named, never followed)."""
+    submissions = pathlib.Path(submissions)
+    found = set()
+    for entry in sorted(submissions.iterdir()) if submissions.is_dir() else []:
+        if entry.name in _SYSTEM_NAMES or entry.is_symlink():
+            continue
+        if entry.is_dir():
+            found |= {
+                sub.name
+                for sub in entry.iterdir()
+                if sub.name not in _SYSTEM_NAMES and sub.is_dir() and not sub.is_symlink()
+            }
+        elif entry.suffix == ".ipynb" and "__" in entry.stem:
+            found.add(entry.stem.partition("__")[2].partition("__")[0])
+    return found
 
 
 # =================================================================================================

@@ -124,6 +124,7 @@ def _classes():
             self.events = []
             self._sizes = {}
             self._truncated = set()
+            self._asked_exit = False
             log = open(self.kernel_log, "ab") if self.kernel_log else subprocess.DEVNULL
             try:
                 with self.setup_kernel(stdout=log, stderr=log, stdin=subprocess.DEVNULL):
@@ -136,6 +137,21 @@ def _classes():
             for index in self._truncated:
                 self.events.append(("truncated", index))
             return self.nb, self.resources
+
+        def on_cell_executed(self, **kwargs):
+            """nbgrader's (an error reply becomes an output), then: an ``exit()`` or ``quit()``
+            (IPython's ``ask_exit`` payload in the reply) is noted. The kernel stops once that
+            cell is done, but whether it first takes the next request depends on timing; the
+            grader stops it at once, so the outcome never does."""
+            super().on_cell_executed(**kwargs)
+            content = (kwargs.get("execute_reply") or {}).get("content") or {}
+            for item in content.get("payload") or []:
+                if (
+                    isinstance(item, dict)
+                    and item.get("source") == "ask_exit"
+                    and not item.get("keepkernel")
+                ):
+                    self._asked_exit = True
 
         def _stop_what_is_left(self):
             """Stop a kernel and close a client that nbclient's clean-up left behind (a kernel
@@ -171,6 +187,16 @@ def _classes():
                     continue
                 try:
                     self.preprocess_cell(cell, resources, index)
+                    if self._asked_exit:
+                        stopped = (
+                            "the kernel stopped before this cell (os._exit, exit() or a crash)"
+                        )
+                        self.events.append(("kernel-died", index))
+                        try:
+                            run_sync(self.km.shutdown_kernel)(now=True)
+                        except Exception:  # noqa: BLE001 - already gone
+                            pass
+                        continue
                     if time.monotonic() >= deadline:
                         stopped = "the submission's time budget was used up before this cell"
                         self.events.append(("budget", index))
@@ -263,7 +289,8 @@ def worker_init(workspace: str, course: dict, settings: Settings, out_dir: str) 
     warnings.filterwarnings("ignore")
     workspace = pathlib.Path(workspace)
     me = pathlib.Path(tempfile.mkdtemp(prefix=f"worker-{os.getpid()}-", dir=workspace))
-    shutil.copy(workspace / "gradebook.db", me / "gradebook.db")
+    if (workspace / "gradebook.db").exists():  # absent when nothing handed in is in the source
+        shutil.copy(workspace / "gradebook.db", me / "gradebook.db")
     _WORKER.update(
         workspace=workspace,
         dir=me,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import builtins
 import copy
 import dataclasses
 import functools
@@ -299,6 +300,14 @@ class CellNames:
     item_stores: set
     imports: set
     calls: list
+    # names the cell binds at its top level before any mention of them (their earlier values
+    # cannot matter to the cell or to what runs after it, once it has run)
+    kills: set = dataclasses.field(default_factory=set)
+    # names whose every binding in the cell is a sympy symbol or number constructor (immutable
+    # objects, which no call can change in place)
+    immutable: set = dataclasses.field(default_factory=set)
+    # names the cell binds in any other way (loops, definitions, imports, walrus, ``del``...)
+    other_bindings: set = dataclasses.field(default_factory=set)
 
 
 _PURE_BUILTINS = {
@@ -434,12 +443,125 @@ def cell_names(source: str) -> CellNames | None:
                 calls.append((func.id, func.id, False, args, has_out))
             else:
                 calls.append((None, "", False, args, True))
-    return CellNames(loads, assigns, item_stores, imports, calls)
+    kills, immutable, other = _bindings(tree)
+    return CellNames(
+        loads, assigns, item_stores, imports, calls, kills, immutable & assigns, other
+    )
 
 
-def _changed(names: CellNames, modules: set) -> set:
-    """Names whose objects a cell may change in place (its bindings not included)."""
-    changed = set(names.item_stores)
+# calls that make immutable sympy objects (symbols and exact numbers)
+_IMMUTABLE_MAKERS = {"Symbol", "symbols", "Dummy", "Integer", "Rational", "Float"}
+_NESTED = (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda, ast.ClassDef)
+
+
+def _mentions(node) -> set:
+    return {n.id for n in ast.walk(node) if isinstance(n, ast.Name)} | {
+        a.asname or a.name.split(".")[0]
+        for n in ast.walk(node)
+        if isinstance(n, (ast.Import, ast.ImportFrom))
+        for a in n.names
+    }
+
+
+def _simple_targets(targets):
+    """The names of assignment targets made only of names and tuples or lists of names, else
+    ``None``."""
+    out = []
+    for t in targets:
+        if isinstance(t, ast.Name):
+            out.append(t.id)
+        elif isinstance(t, (ast.Tuple, ast.List)) and all(isinstance(e, ast.Name) for e in t.elts):
+            out += [e.id for e in t.elts]
+        else:
+            return None
+    return out
+
+
+def _immutable_maker(value) -> bool:
+    if isinstance(value, ast.Constant):
+        return isinstance(value.value, (int, float, complex, str, bytes, bool, type(None)))
+    if not isinstance(value, ast.Call):
+        return False
+    func = value.func
+    name = func.attr if isinstance(func, ast.Attribute) else getattr(func, "id", None)
+    if name not in _IMMUTABLE_MAKERS:
+        return False
+    if isinstance(func, ast.Attribute) and not isinstance(func.value, ast.Name):
+        return False
+    return all(
+        isinstance(a, ast.Constant) for a in list(value.args) + [k.value for k in value.keywords]
+    )
+
+
+def _bindings(tree):
+    """``(kills, immutable, other)`` of a parsed cell (see :class:`CellNames`)."""
+    kills, seen, immutable, other = set(), set(), set(), set()
+    for stmt in tree.body:
+        targets = None
+        if isinstance(stmt, ast.Assign):
+            targets = _simple_targets(stmt.targets)
+        elif isinstance(stmt, ast.AnnAssign) and stmt.value is not None:
+            targets = _simple_targets([stmt.target])
+        if targets is not None:
+            value_names = _mentions(stmt.value)
+            seen |= value_names
+            kills |= {t for t in targets if t not in seen}
+            seen |= set(targets)
+            (immutable if _immutable_maker(stmt.value) else other).update(targets)
+            other |= _stores(stmt.value)
+            continue
+        if isinstance(stmt, (ast.Import, ast.ImportFrom)) and not any(
+            a.name == "*" for a in stmt.names
+        ):
+            bound = {a.asname or a.name.split(".")[0] for a in stmt.names}
+            kills |= bound - seen
+            seen |= bound
+            other |= bound
+            continue
+        seen |= _mentions(stmt)
+        other |= _stores(stmt)
+    return kills, immutable, other
+
+
+def _stores(node) -> set:
+    """Names a statement may bind in the cell's namespace, anywhere in it (conservative: the
+    bindings of nested functions count too)."""
+    out = set()
+    for n in ast.walk(node):
+        if isinstance(n, ast.Name) and isinstance(n.ctx, (ast.Store, ast.Del)):
+            out.add(n.id)
+        elif isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            out.add(n.name)
+        elif isinstance(n, (ast.Import, ast.ImportFrom)):
+            out |= {a.asname or a.name.split(".")[0] for a in n.names}
+        elif isinstance(n, (ast.Global, ast.Nonlocal)):
+            out |= set(n.names)
+    return out
+
+
+def _changed(names: CellNames, modules: set, immutable: frozenset = frozenset()) -> set:
+    """Global names whose objects a cell may change in place (its bindings not included).
+
+    A call may change the objects of its arguments; an argument (or an item store) that is a
+    local name of the cell (a comprehension's or a function's variable) may hold an object of any
+    global name the cell reads, so it counts as changing them all (the modules and builtins it
+    reads aside).
+    Names in ``immutable`` (bound only to sympy symbols and numbers) are never changed by a call.
+    """
+    called = _called(names, modules)
+    scope = names.loads | names.assigns
+    changed = (names.item_stores & scope) | ((called & scope) - immutable)
+    if (called | names.item_stores) - scope:
+        changed |= names.loads - modules - _BUILTIN_NAMES - immutable
+    return changed
+
+
+_BUILTIN_NAMES = frozenset(dir(builtins))
+
+
+def _called(names: CellNames, modules: set) -> set:
+    """The roots of the arguments (and method objects) that the cell's calls may change."""
+    changed = set()
     for root, attr, is_method, args, has_out in names.calls:
         if root is None:
             changed |= args
@@ -471,26 +593,45 @@ def prune(cells) -> list[int]:
             parsed[index] = cell_names(source_of(cell))
             if parsed[index] is not None and not _is_root(cell):
                 modules |= parsed[index].imports
+    if any(names is None for index, names in parsed.items() if _is_root(cells[index])):
+        return []
+    immutable = _immutable_names(parsed.values())
+    # names the student's and the test cells bind: a course cell that reads one of them may fail
+    # on a student's answer before its own assignments run, so its kills are not relied on
+    from_roots = set().union(
+        *(names.assigns for index, names in parsed.items() if _is_root(cells[index]))
+    )
     needed: set[str] = set()
     skip = []
     for index in sorted(parsed, reverse=True):
         cell, names = cells[index], parsed[index]
         if _is_root(cell):
-            if names is None:
-                return []
-            needed |= names.loads | _changed(names, modules)
+            needed |= names.loads | _changed(names, modules, immutable)
             continue
         if names is None:
-            continue
-        changed = _changed(names, modules)
+            # a dynamic course cell runs, and might read anything bound before it
+            return sorted(skip)
+        changed = _changed(names, modules, immutable)
         stateful = any(
             root in modules and attr.startswith(_STATE_CALL) for root, attr, *_ in names.calls
         )
         if stateful or (names.assigns | changed) & needed:
-            needed |= names.loads | changed
+            kills = names.kills if not names.loads & from_roots else set()
+            needed = (needed - kills) | ((names.loads | changed) - kills)
         else:
             skip.append(index)
     return sorted(skip)
+
+
+def _immutable_names(parsed) -> frozenset:
+    """Names bound only to sympy symbols and numbers in every code cell of the notebook (none
+    when a cell's names cannot be known)."""
+    parsed = list(parsed)
+    if any(names is None for names in parsed):
+        return frozenset()
+    good = set().union(*(names.immutable for names in parsed))
+    bad = set().union(*(names.other_bindings for names in parsed))
+    return frozenset(good - bad)
 
 
 def _is_root(cell) -> bool:
