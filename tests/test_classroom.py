@@ -139,6 +139,7 @@ def test_init_course_refuses_bad_input(tmp_path):
         course.init_course(tmp_path / "c", source=S.FIXTURE_SOURCE, assignments=["nope"])
 
 
+@pytest.mark.slow  # nbgrader makes a course folder (make test runs it; make quick does not)
 def test_course_folder_keeps_the_rubric_out_of_the_release(course_dir):
     assert (course_dir / "source" / A / "rubric.yaml").is_file()
     assert not (course_dir / "release" / A / "rubric.yaml").exists()
@@ -172,6 +173,7 @@ def _submit(course_dir, student, when: datetime.datetime):
     (folder / "timestamp.txt").write_text(when.strftime("%Y-%m-%d %H:%M:%S.%f UTC"))
 
 
+@pytest.mark.slow  # nbgrader makes a course folder (make test runs it; make quick does not)
 def test_gradebook_keeps_manual_grades_and_marks_late_work(course_dir, tmp_path):
     from nbgrader.api import Gradebook
 
@@ -243,6 +245,7 @@ def test_late_penalty_rule():
         plugin.late_submission_penalty("s", 1.0, -1)
 
 
+@pytest.mark.slow  # nbgrader makes a course folder (make test runs it; make quick does not)
 def test_record_submission_refuses_bad_input(course_dir):
     db = course.gradebook_url(course_dir)
     with pytest.raises(ValueError, match="plain name"):
@@ -255,6 +258,7 @@ def test_record_submission_refuses_bad_input(course_dir):
         gradebook.table("gradebook.db")
 
 
+@pytest.mark.slow  # nbgrader makes a course folder (make test runs it; make quick does not)
 def test_the_grader_grades_into_a_course_folder(tmp_path, monkeypatch):
     """``course-grade SUBMISSIONS --course DIR``: the course's source, an output folder in the
     course folder and the graded notebooks recorded in its gradebook (the sandbox is left out:
@@ -528,6 +532,7 @@ def test_hub_configuration_gives_students_no_instructor_tools(monkeypatch):
     assert "@jupyter/nbgrader:assignment-list" not in page["disabledExtensions"]
 
 
+@pytest.mark.slow  # nbgrader makes a course folder (make test runs it; make quick does not)
 def test_feedback_after_hand_grading_shows_no_rubric_or_hidden_test(course_dir):
     from nbgrader.api import Gradebook
 

@@ -1375,6 +1375,7 @@ def _grade_cli(*args):
     )
 
 
+@pytest.mark.slow  # two runs of the command line
 def test_the_command_line_refuses_a_source_that_holds_no_assignment(tmp_path):
     subs = tmp_path / "submissions" / "ann" / S.FIXTURE
     subs.mkdir(parents=True)
