@@ -451,7 +451,6 @@ def cell_names(source: str) -> CellNames | None:
 
 # calls that make immutable sympy objects (symbols and exact numbers)
 _IMMUTABLE_MAKERS = {"Symbol", "symbols", "Dummy", "Integer", "Rational", "Float"}
-_NESTED = (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda, ast.ClassDef)
 
 
 def _mentions(node) -> set:
