@@ -1382,7 +1382,7 @@ def test_the_command_line_refuses_a_source_that_holds_no_assignment(tmp_path):
     (subs / f"{S.FIXTURE}.ipynb").write_text("{}")
     (tmp_path / "empty").mkdir()
     for source, message in (
-        (tmp_path / "missing", "--source must be a folder of assignments; got"),
+        (tmp_path / "missing", "is not a folder"),
         (tmp_path / "empty", "holds none"),
     ):
         run = _grade_cli(tmp_path / "submissions", "--out", tmp_path / "out", "--source", source)

@@ -279,9 +279,6 @@ def main(argv=None) -> int:
         out = args.out or (
             args.course.expanduser().resolve() / "grading" / args.submissions.resolve().name
         )
-    for src in sources or ():
-        if not pathlib.Path(src).is_dir():
-            ap.error(f"--source must be a folder of assignments; got {src}")
     try:
         rows = grade_batch(
             args.submissions,

@@ -174,7 +174,7 @@ def prepare_course(source_dirs, workspace: pathlib.Path, overlay=None, assignmen
         source_dir = pathlib.Path(source_dir).resolve()
         wanted = None
         if assignments is not None:
-            wanted = sorted(a for a in assignments if _is_assignment(source_dir / a))
+            wanted = sorted(assignments & _assignment_names(source_dir))
             if not wanted:
                 continue
         if overlay is not None:
@@ -195,8 +195,11 @@ def prepare_course(source_dirs, workspace: pathlib.Path, overlay=None, assignmen
     return course
 
 
-def _is_assignment(folder: pathlib.Path) -> bool:
-    return folder.is_dir() and not folder.is_symlink() and any(folder.glob("*.ipynb"))
+def _assignment_names(source_dir: pathlib.Path) -> set:
+    """The assignments of a source folder, by the generator's own rule (``NAME/NAME.ipynb``)."""
+    from .release import generator_module
+
+    return {p.name for p in generator_module().assignment_folders(pathlib.Path(source_dir))}
 
 
 def check_sources(source_dirs) -> list[pathlib.Path]:
@@ -210,7 +213,7 @@ def check_sources(source_dirs) -> list[pathlib.Path]:
                 "Each source must be a folder of assignments (one folder per assignment, with "
                 f"its notebooks); {src} is not a folder."
             )
-        if not any(_is_assignment(a) for a in src.iterdir()):
+        if not _assignment_names(src):
             raise ValueError(
                 "Each source must be a folder of assignments (one folder per assignment, with "
                 f"its notebooks); {src} holds none."

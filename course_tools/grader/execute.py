@@ -188,9 +188,7 @@ def _classes():
                 try:
                     self.preprocess_cell(cell, resources, index)
                     if self._asked_exit:
-                        stopped = (
-                            "the kernel stopped before this cell (os._exit, exit() or a crash)"
-                        )
+                        stopped = _KERNEL_STOPPED
                         self.events.append(("kernel-died", index))
                         try:
                             run_sync(self.km.shutdown_kernel)(now=True)
@@ -208,9 +206,7 @@ def _classes():
                         stopped = "the submission's CPU budget was used up before this cell"
                         self.events.append(("cpu-budget", index))
                     else:
-                        stopped = (
-                            "the kernel stopped before this cell (os._exit, exit() or a crash)"
-                        )
+                        stopped = _KERNEL_STOPPED
                         self.events.append(("kernel-died", index))
                 except CellTimeoutError:
                     if time.monotonic() >= deadline:
@@ -263,6 +259,10 @@ def _classes():
 
     _EXECUTE_CLASS, _KM_CLASS = SandboxExecute, SandboxKernelManager
     return _EXECUTE_CLASS, _KM_CLASS
+
+
+# the reason given to every cell after the kernel stopped (a crash, os._exit, exit())
+_KERNEL_STOPPED = "the kernel stopped before this cell (os._exit, exit() or a crash)"
 
 
 def kernel_manager_for(box: Sandbox):
